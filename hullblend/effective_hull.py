@@ -14,10 +14,11 @@ Our reading of the procedure, as implemented here:
    its mirror image in the waterplane z = waterline). Two models share the
    :class:`SourceModel` protocol (``velocity(points)`` = perturbation velocity):
    Hess & Smith constant-strength source panels on the wetted surface
-   (:mod:`hullblend.panels`, the "Douglas program" of the paper), or Michell's
-   thin-ship centreplane source sheet of density sigma = 2 U d(eta)/dx
-   (outflow per unit area; i.e. (U / 2 pi) d(eta)/dx in the potential
-   phi = -int sigma / r dA; Michell 1898, Tuck 1989 eq. 2).
+   (:mod:`hullblend.panels`, the "Douglas program" of the paper), or a
+   thin-ship centreplane source sheet: to first order Michell's density
+   sigma = 2 U d(eta)/dx (outflow per unit area; i.e. (U / 2 pi) d(eta)/dx in
+   the potential phi = -int sigma / r dA; Michell 1898, Tuck 1989 eq. 2), by
+   default carried to third order in the thickness (see "Default model").
 2. The twin demihull carries the same source distribution ("two singularity
    distributions, one for each demihull, are placed the desired distance
    apart"), mirrored: in the port demihull's own frame the catamaran
@@ -56,11 +57,24 @@ which is what the thin-ship sheet's open stern represents; with the transom
 closed flat the two models disagree by up to 75 % of the shift near the stern.
 
 Default model: ``panel``. It resolves the twin's near field (converged to
-0.2 % between 256 and 1024 panels on the Wigley at S/L 0.2), while the
-thin-ship sheet misses the finite-beam part of it: 19 % of the maximum shift
-for the Wigley (B/L 0.14) at S/L 0.2, 7 % at 0.4, 2-7 % for the slender
-parents. ``thin-ship`` is 3-5 times faster and is the choice inside an
-optimiser's inner loop for slender hulls.
+0.2 % between 256 and 1024 panels on the Wigley at S/L 0.2). The thin-ship
+sheet carries the thickness expansion of the body condition to third order
+(:func:`thin_ship_model`); measured against the panel model, as the largest
+difference of the inner and outer shifts over the maximum shift:
+
+==============  =================  =================  =================
+S/L 0.2/0.3/0.4 first order        second order       third (default)
+==============  =================  =================  =================
+Wigley B/L .14  18.9 / 10.0 / 7.1  11.6 / 4.3 / 2.1   7.8 / 3.5 / 2.2
+npl-4b          7.2 / 5.0 / 4.4    2.8 / 1.6 / 1.2    2.4 / 1.6 / 1.5
+series64        5.5 / 5.8 / 6.4    2.1 / 1.9 / 2.5    3.5 / 1.6 / 1.5
+chine-transom   4.5 / 2.4 / 2.0    2.3 / 1.0 / 0.6    1.7 / 0.9 / 0.6
+==============  =================  =================  =================
+
+(per cent; 128 sheet cells, 256 panels). The first-order (Michell) sheet
+misses the finite-beam part of the twin's near field when the gap is under
+half a beam; the higher orders recover most of it. ``thin-ship`` is 2-3
+times faster than ``panel`` and is the choice inside an optimiser's inner loop.
 
 The twin's velocity is smooth over the first hull (its sources are at least
 the gap away), so by default it is sampled once on a box grid around the hull
@@ -100,6 +114,7 @@ __all__ = [
     "MODELS",
     "DEFAULT_MODEL",
     "MIN_AXIAL_SPEED",
+    "THIN_SHIP_ORDER",
 ]
 
 log = logging.getLogger(__name__)
@@ -110,6 +125,8 @@ MODELS = ("panel", "thin-ship")
 DEFAULT_MODEL = "panel"
 #: Smallest axial speed u/U accepted along a streamline.
 MIN_AXIAL_SPEED = 0.2
+#: Order of the thin-ship thickness expansion (:func:`thin_ship_model`).
+THIN_SHIP_ORDER = 3
 #: Default panel counts on the wetted surface (below the waterline), per model.
 DEFAULT_PANELS = {"panel": 256, "thin-ship": 128}
 #: Length of the dry-transom wake prism of the panel model, in wetted lengths (see :func:`panel_model`).
@@ -137,14 +154,15 @@ class SourceModel(Protocol):
 # ------------------------------------------------------------ source models
 @dataclass(frozen=True, eq=False)
 class ThinShipModel:
-    """Michell's thin-ship source sheet on the centreplane y = 0 (with its image above the waterline).
+    """Thin-ship source sheet on the centreplane y = 0 (with its image above the waterline).
 
     Attributes
     ----------
     mesh : PanelMesh
         Rectangular cells of the sheet below the waterline (normals +y).
     sigma : ndarray, shape (n,)
-        Outflow per unit area of each cell, 2 U d(eta)/dx, m/s (Michell 1898; Tuck 1989 eq. 2).
+        Outflow per unit area of each cell, m/s: 2 U d(eta)/dx to first order (Michell 1898;
+        Tuck 1989 eq. 2), with the higher-order terms of :func:`thin_ship_model`.
     speed : float
         Uniform stream U, m/s.
     image_z : float
@@ -189,14 +207,48 @@ def _breadth_table(hull: Hull, xs: np.ndarray, zs: np.ndarray) -> np.ndarray:
     return out
 
 
-def thin_ship_model(hull: Hull, n_panels: int | None = None, speed: float = 1.0) -> ThinShipModel:
-    """Michell thin-ship source sheet of a hull on its centreplane (double body).
+def _face_values(c: np.ndarray, axis: int, low: str, high: str) -> np.ndarray:
+    """Cell-centred values (n_x, n_z) at the cell faces along ``axis`` (n + 1 along it).
 
-    The sheet covers the wetted length x_aft..x_fwd and the draft; cell (k, l)
-    carries sigma = 2 U [eta(x_k+1, z_l) - eta(x_k, z_l)] / dx, the half-breadth
-    eta taken at the cell's mid-depth (Michell 1898; Tuck 1989, J. Austral.
-    Math. Soc. B 30, eq. 2). A transom stern leaves a net outflow (the open
-    wake of thin-ship theory).
+    Interior faces take the mean of their two cells; an end face is extrapolated
+    linearly (``"linear"``) or is zero (``"zero"``: the waterline, plane of symmetry of
+    the double body).
+    """
+    c = np.moveaxis(c, axis, 0)
+    f = np.empty((c.shape[0] + 1,) + c.shape[1:])
+    f[1:-1] = 0.5 * (c[1:] + c[:-1])
+    for end, rule, inner, nxt in ((0, low, 0, 1), (-1, high, -1, -2)):
+        if rule == "zero":
+            f[end] = 0.0
+        else:
+            f[end] = 1.5 * c[inner] - 0.5 * c[nxt]
+    return np.moveaxis(f, 0, axis)
+
+
+def thin_ship_model(
+    hull: Hull, n_panels: int | None = None, speed: float = 1.0, order: int | None = None
+) -> ThinShipModel:
+    """Thin-ship source sheet of a hull on its centreplane (double body), to first, second or third order.
+
+    The sheet covers the wetted length x_aft..x_fwd and the draft in cells of
+    constant strength. First order (Michell 1898; Tuck 1989, J. Austral. Math.
+    Soc. B 30, eq. 2): sigma_1 = 2 U d(eta)/dx, eta the half-breadth at the
+    cell's mid-depth. Higher orders transfer the exact body condition
+    (U + u) eta_x - v + w eta_z = 0 on y = eta(x, z) to the sheet by Taylor
+    expansion in eta (Van Dyke 1975, *Perturbation methods in fluid mechanics*,
+    sec. 3.3, the thin-airfoil expansion), with v(0+) = sigma / 2, continuity
+    v_y = -(u_x + w_z) and irrotationality u_y = v_x, w_y = v_z; in conservative
+    form, with div the divergence in the (x, z) plane of the sheet,
+
+        sigma_2 / 2 = div[eta (U + u_1, w_1)]
+        sigma_3 / 2 = div[eta (U + u_2, w_2)] + div(eta^2 grad sigma_1) / 4
+
+    where (u_k, w_k) is the in-plane velocity the order-k sheet induces on
+    itself (at the cell centres, image included). The expansion is in the
+    thickness ratio: the third order brings the Wigley (B/L 0.14) at S/L 0.2 from
+    19 % (first order) and 12 % (second) to 7-8 % of the maximum shift of the
+    panel model (see the module docstring). A transom stern leaves a net outflow
+    (the open wake of thin-ship theory).
 
     Parameters
     ----------
@@ -205,11 +257,16 @@ def thin_ship_model(hull: Hull, n_panels: int | None = None, speed: float = 1.0)
         Number of sheet cells below the waterline (default 128: 26 x 5).
     speed : float
         Stream U, m/s.
+    order : {1, 2, 3}, optional
+        Order of the thickness expansion (default :data:`THIN_SHIP_ORDER`).
     """
     wl = hull.check_waterline()
     n = DEFAULT_PANELS["thin-ship"] if n_panels is None else int(n_panels)
     if n < 8:
         raise HullInputError(f"thin-ship model of '{hull.name}': need at least 8 sheet cells, got {n}")
+    k_order = THIN_SHIP_ORDER if order is None else int(order)
+    if k_order not in (1, 2, 3):
+        raise HullInputError(f"thin-ship model of '{hull.name}': order must be 1, 2 or 3, got {order!r}")
     n_z = max(2, round(math.sqrt(n / 5.0)))
     n_x = max(4, round(n / n_z))
     x_lo, x_hi = _wetted_x_range(hull, wl)
@@ -219,8 +276,11 @@ def thin_ship_model(hull: Hull, n_panels: int | None = None, speed: float = 1.0)
     xe = np.linspace(x_lo, x_hi, n_x + 1)
     ze = np.linspace(z_lo, wl, n_z + 1)
     zm = 0.5 * (ze[:-1] + ze[1:])
-    eta = _breadth_table(analysis_hull(hull), xe, zm)  # (n_x+1, n_z)
-    sigma = 2.0 * speed * np.diff(eta, axis=0) / np.diff(xe)[:, None]  # (n_x, n_z)
+    ah = analysis_hull(hull)
+    eta = _breadth_table(ah, xe, zm)  # (n_x+1, n_z): on the x-faces of the cells
+    dx = np.diff(xe)[:, None]
+    dz = np.diff(ze)[None, :]
+    sigma = 2.0 * speed * np.diff(eta, axis=0) / dx  # (n_x, n_z)
     X0, Z0 = np.meshgrid(xe[:-1], ze[:-1], indexing="ij")
     X1, Z1 = np.meshgrid(xe[1:], ze[1:], indexing="ij")
     zero = np.zeros_like(X0)
@@ -234,9 +294,34 @@ def thin_ship_model(hull: Hull, n_panels: int | None = None, speed: float = 1.0)
         axis=-2,
     ).reshape(-1, 4, 3)
     mesh = panel_geometry(quads)
-    sig = np.ascontiguousarray(sigma.reshape(-1))
-    sig.setflags(write=False)
-    return ThinShipModel(mesh, sig, float(speed), wl)
+
+    def sheet(sig: np.ndarray) -> ThinShipModel:
+        s = np.ascontiguousarray(sig.reshape(-1))
+        s.setflags(write=False)
+        return ThinShipModel(mesh, s, float(speed), wl)
+
+    if k_order >= 2:
+        eta_z = _breadth_table(ah, 0.5 * (xe[:-1] + xe[1:]), ze)  # (n_x, n_z+1): on the z-faces
+
+        def transferred(sig: np.ndarray) -> np.ndarray:
+            """2 div[eta (U + u, w)] with (u, w) the sheet's own in-plane velocity."""
+            vel = sheet(sig).velocity(mesh.centroids).reshape(n_x, n_z, 3)
+            u_f = _face_values(vel[..., 0], 0, "linear", "linear")
+            w_f = _face_values(vel[..., 2], 1, "linear", "zero")
+            return 2.0 * (np.diff(eta * (speed + u_f), axis=0) / dx + np.diff(eta_z * w_f, axis=1) / dz)
+
+        first = sigma
+        sigma = transferred(first)
+        if k_order == 3:
+            gx = np.zeros((n_x + 1, n_z))
+            gx[1:-1] = np.diff(first, axis=0) / (0.5 * (dx[1:] + dx[:-1]))
+            gx[0], gx[-1] = gx[1], gx[-2]
+            gz = np.zeros((n_x, n_z + 1))
+            gz[:, 1:-1] = np.diff(first, axis=1) / (0.5 * (dz[:, 1:] + dz[:, :-1]))
+            gz[:, 0] = gz[:, 1]  # gz[:, -1] = 0: the waterline is a plane of symmetry
+            diffusion = 0.5 * (np.diff(eta**2 * gx, axis=0) / dx + np.diff(eta_z**2 * gz, axis=1) / dz)
+            sigma = transferred(sigma) + diffusion
+    return sheet(sigma)
 
 
 def panel_model(hull: Hull, n_panels: int | None = None, speed: float = 1.0, transom_wake: float | None = None) -> PanelModel:

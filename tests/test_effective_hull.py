@@ -165,21 +165,38 @@ def test_demihull_keeps_topology_midship_and_waterline(hull, panel):
     assert {"max_lateral_shift", "volume_change", "lcb_change", "inner_shift", "outer_shift"} <= set(out)
 
 
-@pytest.mark.parametrize("s_over_l, tol", [(0.4, 0.10), (0.2, 0.25)])
-def test_wigley_thin_ship_and_panel_agree(hull, panel, thin, s_over_l, tol):
-    """Inner and outer waterline shifts of the two models agree within tol x max shift.
+@pytest.mark.parametrize("s_over_l", [0.2, 0.4])
+def test_wigley_thin_ship_and_panel_agree(hull, panel, thin, s_over_l):
+    """Inner and outer waterline shifts of the two models agree within the brief's 10 % of the max shift.
 
-    At S/L 0.4 within the brief's 10 % (measured 7-8 %). At S/L 0.2 the gap between the Wigley
-    demihulls (0.15 m) is less than half their beam (0.35 m): the thin-ship sheet on the twin's
-    centreplane misses the finite-beam part of its near field, and the panel result (converged to
-    0.2 % between 256 and 1024 panels) differs from it by 19-20 %; the honest tolerance there is 25 %.
+    Reference: the panel model (converged to 0.2 % between 256 and 1024 panels). The default
+    thin-ship sheet is the third-order thickness expansion (measured 7.8 % at S/L 0.2, 2.2 % at 0.4).
     """
     dp = distort(hull, s_over_l, source=panel)
     dt = distort(hull, s_over_l, source=thin)
     scale = dp.max_lateral_shift
-    assert np.abs(dp.inner_shift - dt.inner_shift).max() < tol * scale
-    assert np.abs(dp.outer_shift - dt.outer_shift).max() < tol * scale
+    assert np.abs(dp.inner_shift - dt.inner_shift).max() < 0.10 * scale
+    assert np.abs(dp.outer_shift - dt.outer_shift).max() < 0.10 * scale
     assert dp.volume_change > 0 and dt.volume_change > 0
+
+
+def test_thin_ship_error_falls_with_the_order_of_the_thickness_expansion(hull, panel):
+    """The Wigley (B/L 0.14) at S/L 0.2, where the gap is under half a beam: the thin-ship error against
+    the panel model falls order by order, as an expansion in the thickness ratio should (measured
+    18.9 %, 11.6 %, 7.8 % of the max shift for orders 1, 2, 3); first order alone misses the 10 %."""
+    dp = distort(hull, 0.2, source=panel)
+    errors = []
+    for order in (1, 2, 3):
+        dt = distort(hull, 0.2, source=thin_ship_model(hull, order=order))
+        diff = max(np.abs(dp.inner_shift - dt.inner_shift).max(), np.abs(dp.outer_shift - dt.outer_shift).max())
+        errors.append(diff / dp.max_lateral_shift)
+    assert errors[0] > errors[1] > errors[2]
+    assert errors[0] > 0.15 and errors[2] < 0.10
+
+
+def test_thin_ship_order_is_checked(hull):
+    with pytest.raises(HullInputError, match="order must be 1, 2 or 3"):
+        thin_ship_model(hull, order=4)
 
 
 def _agreement(h, s_over_l: float) -> float:
