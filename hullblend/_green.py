@@ -25,9 +25,14 @@ try:
 except ImportError as exc:  # pragma: no cover - exercised only without numba
     raise ImportError("the compiled Green-function kernel needs numba: pip install 'hullblend[fast]'") from exc
 
-__all__ = ["accumulate_pf", "entries", "rankine", "solve"]
+__all__ = ["accumulate_pf", "entries", "expand_mirrored", "rankine", "solve", "threads"]
 
 _EULER_GAMMA = 0.5772156649015329
+
+
+def threads() -> int:
+    """Number of threads the parallel kernels run on (numba's setting, ``NUMBA_NUM_THREADS``)."""
+    return int(numba.get_num_threads())
 
 
 @numba.njit(cache=True, fastmath=True, inline="always")
@@ -66,8 +71,11 @@ def _k_series(s: float, t: float, small: bool) -> complex:
 
 @numba.njit(cache=True, fastmath=True, parallel=True)
 def _kernel(sec, pair, X, Ya, sg, lnr, theta, w, fny, fnz, n_single, pair2, w2, fny2, fnz2, sg2, nu_lo, nu_hi,
-            nu, lnnu, tab, s0, hs, ns_, t0, ht, nt_, factor, n_phi, phi, dn, order, offsets):
-    """Accumulate factor * (wave-part influences) into phi (S, n_phi, F) and dn (S, N*N, F), complex.
+            nu, lnnu, tab, s0, hs, ns_, t0, ht, nt_, factor, n_phi, phi, dn, order, offsets, s_base):
+    """Accumulate factor * (wave-part influences) into phi (S_b, n_phi, F) and dn (S_b, N*N, F), complex.
+
+    ``offsets`` spans a block of consecutive sections starting at section ``s_base``
+    (row s - s_base of ``phi`` and ``dn``; ``nu`` and ``lnnu`` are indexed by the section itself).
 
     Sections run in parallel threads (``order`` groups the entries by section,
     ``offsets[s]:offsets[s + 1]`` being section s's; a section's entries write only
@@ -80,7 +88,8 @@ def _kernel(sec, pair, X, Ya, sg, lnr, theta, w, fny, fnz, n_single, pair2, w2, 
     two_pi = 2.0 * math.pi
     for sidx in numba.prange(offsets.size - 1):
         _section(sidx, sec, pair, X, Ya, sg, lnr, theta, w, fny, fnz, n_single, pair2, w2, fny2, fnz2, sg2,
-                 nu_lo, nu_hi, nu, lnnu, tab, s0, hs, ns_, t0, ht, nt_, factor, n_phi, phi, dn, order, offsets, n_f, two_pi)
+                 nu_lo, nu_hi, nu, lnnu, tab, s0, hs, ns_, t0, ht, nt_, factor, n_phi, phi, dn, order, offsets, n_f, two_pi,
+                 s_base)
 
 
 @numba.njit(cache=True, fastmath=True, inline="always")
@@ -101,7 +110,8 @@ def _exp_neg(x: float) -> float:
 
 @numba.njit(cache=True, fastmath=True)
 def _section(sidx, sec, pair, X, Ya, sg, lnr, theta, w, fny, fnz, n_single, pair2, w2, fny2, fnz2, sg2,
-             nu_lo, nu_hi, nu, lnnu, tab, s0, hs, ns_, t0, ht, nt_, factor, n_phi, phi, dn, order, offsets, n_f, two_pi):
+             nu_lo, nu_hi, nu, lnnu, tab, s0, hs, ns_, t0, ht, nt_, factor, n_phi, phi, dn, order, offsets, n_f, two_pi,
+             s_base):
     """The entries of one section (see :func:`_kernel`).
 
     ``nu`` must be sorted ascending in each section's row: an entry's frequencies
@@ -111,9 +121,12 @@ def _section(sidx, sec, pair, X, Ya, sg, lnr, theta, w, fny, fnz, n_single, pair
     """
     kbr = np.zeros(n_f)
     kbi = np.zeros(n_f)
-    s_ = sec[order[offsets[sidx]]] if offsets[sidx + 1] > offsets[sidx] else 0
+    if offsets[sidx + 1] <= offsets[sidx]:
+        return
+    s_ = sec[order[offsets[sidx]]]
     nur = nu[s_]
     lnr_ = lnnu[s_]
+    out = s_ - s_base
     for k in range(offsets[sidx], offsets[sidx + 1]):
         e = order[k]
         p = pair[e]
@@ -146,9 +159,9 @@ def _section(sidx, sec, pair, X, Ya, sg, lnr, theta, w, fny, fnz, n_single, pair
                 kk = _k_series(ss, th, fs < 0.0)
                 kbr[f] = kk.real
                 kbi[f] = kk.imag
-        dn_row = dn[s_, p]
+        dn_row = dn[out, p]
         in_phi = p < n_phi
-        phi_row = phi[s_, p if in_phi else 0]
+        phi_row = phi[out, p if in_phi else 0]
         pw = we if in_phi else 0.0
         cz = nz * we
         cy = ny * sge * we
@@ -157,9 +170,9 @@ def _section(sidx, sec, pair, X, Ya, sg, lnr, theta, w, fny, fnz, n_single, pair
             e2 = e - n_single
             p2 = pair2[e2]
             we2 = w2[e2] * factor
-            dn2 = dn[s_, p2]
+            dn2 = dn[out, p2]
             in2 = p2 < n_phi
-            phi2 = phi[s_, p2 if in2 else 0]
+            phi2 = phi[out, p2 if in2 else 0]
             pw2 = we2 if in2 else 0.0
             cz2 = fnz2[e2] * we2
             cy2 = fny2[e2] * sg2[e2] * we2
@@ -197,7 +210,8 @@ def _by_section(sec: np.ndarray, n_sections: int) -> tuple[np.ndarray, np.ndarra
     return order.astype(np.intp), offsets.astype(np.intp)
 
 
-def accumulate_pf(ent: Any, nu: np.ndarray, tab: Any, factor: float, nb: int, N: int, tp: np.ndarray, td: np.ndarray) -> None:
+def accumulate_pf(ent: Any, nu: np.ndarray, tab: Any, factor: float, nb: int, N: int, tp: np.ndarray, td: np.ndarray,
+                  sections: tuple[int, int] | None = None) -> None:
     """Add ``factor`` times the wave-part influences of the entries ``ent``, in the kernel's own layout (no copies).
 
     Parameters
@@ -212,27 +226,60 @@ def accumulate_pf(ent: Any, nu: np.ndarray, tab: Any, factor: float, nb: int, N:
         Twin symmetry factor (+1 own hull or symmetric twin, -1 antisymmetric twin).
     nb, N : int
         Body panels (rows of the potential) and all panels.
-    tp : ndarray, complex, shape (S, nb * N, F), C-contiguous (updated in place)
-    td : ndarray, complex, shape (S, N * N, F), C-contiguous (updated in place)
+    tp : ndarray, complex, shape (S_b, nb * N, F), C-contiguous (updated in place)
+    td : ndarray, complex, shape (S_b, N * N, F), C-contiguous (updated in place)
+    sections : (int, int), optional
+        The block of sections lo <= s < hi to accumulate (rows s - lo of ``tp`` and ``td``,
+        S_b = hi - lo); default all S. Blocks of a few sections keep the work arrays in cache.
     """
     nu = np.ascontiguousarray(nu, dtype=float)
-    if getattr(ent, "order", None) is None or ent.offsets.size != nu.shape[0] + 1:
-        ent.order, ent.offsets = _by_section(ent.sec, nu.shape[0])
+    S = nu.shape[0]
+    lo, hi = (0, S) if sections is None else (int(sections[0]), int(sections[1]))
+    if not (0 <= lo < hi <= S) or tp.shape[0] != hi - lo or td.shape[0] != hi - lo:
+        raise ValueError(f"accumulate_pf: section block {lo}:{hi} does not match nu {nu.shape} and tp {tp.shape}")
+    if getattr(ent, "order", None) is None or ent.offsets.size != S + 1:
+        ent.order, ent.offsets = _by_section(ent.sec, S)
     order, offsets = ent.order, ent.offsets
-    if np.any(np.diff(nu, axis=1) < 0):  # the kernel wants each section's nu ascending
+    if np.any(np.diff(nu[lo:hi], axis=1) < 0):  # the kernel wants each section's nu ascending
         perm = np.argsort(nu, axis=1, kind="stable")
-        rows = np.arange(nu.shape[0])[:, None]
         tps = np.zeros_like(tp)
         tds = np.zeros_like(td)
-        accumulate_pf(ent, nu[rows, perm], tab, factor, nb, N, tps, tds)
-        tp[rows, :, perm] += tps.transpose(0, 2, 1)
-        td[rows, :, perm] += tds.transpose(0, 2, 1)
+        accumulate_pf(ent, nu[np.arange(S)[:, None], perm], tab, factor, nb, N, tps, tds, (lo, hi))
+        rows = np.arange(hi - lo)[:, None]
+        tp[rows, :, perm[lo:hi]] += tps.transpose(0, 2, 1)
+        td[rows, :, perm[lo:hi]] += tds.transpose(0, 2, 1)
         return
     _kernel(
         ent.sec, ent.pair, ent.X, ent.Ya, ent.sg, ent.lnr, ent.theta, ent.w, ent.fny, ent.fnz,
         ent.n_single, ent.pair2, ent.w2, ent.fny2, ent.fnz2, ent.sg2, ent.nu_lo, ent.nu_hi, nu, np.log(nu),
-        tab.by_angle, tab.s0, tab.hs, tab.ns, tab.t0, tab.ht, tab.nt, factor, nb * N, tp, td, order, offsets,
+        tab.by_angle, tab.s0, tab.hs, tab.ns, tab.t0, tab.ht, tab.nt, factor, nb * N, tp, td, order,
+        offsets[lo:hi + 1], lo,
     )
+
+
+@numba.njit(cache=True, parallel=True)
+def expand_mirrored(a: np.ndarray, b: np.ndarray, flat: np.ndarray, same: np.ndarray, twin: np.ndarray, eps: float,
+                    out: np.ndarray) -> None:
+    """Full-contour wave parts of symmetric sections from their port half, plus ``eps`` times a twin part.
+
+    out[s, p, f] = (a if same[p] else b)[s, flat[p], f] + eps twin[s, p, f] (complex; ``a``
+    the half's own and ``b`` its mirror's influences, see ``hydrodynamics._MirroredHalf``;
+    ``twin`` of shape (0, 0, 0) for none), in parallel over sections.
+    """
+    n_s, n_p, n_f = out.shape
+    with_twin = twin.shape[0] > 0
+    for s_ in numba.prange(n_s):
+        for p in range(n_p):
+            q = flat[p]
+            src = a[s_, q] if same[p] else b[s_, q]
+            row = out[s_, p]
+            if with_twin:
+                tw = twin[s_, p]
+                for f in range(n_f):
+                    row[f] = src[f] + eps * tw[f]
+            else:
+                for f in range(n_f):
+                    row[f] = src[f]
 
 
 _FAST_FINITE = {"nsz", "arcp", "contract", "reassoc"}  # fastmath without nnan/ninf: isfinite must keep working

@@ -56,7 +56,7 @@ phi ~ A+- e^{nu z - i nu |y|} as y -> +-inf.
 Quadrature of the wave part: ``n_gauss`` (4) Gauss-Legendre points for the
 panel itself and its neighbours (field point within 1.2 panel lengths of the
 panel or of its image in z = 0), 2 points within ``near`` = 2 panel lengths and,
-at each frequency, for panels long on the wave scale there (nu L > 0.05, the longer
+at each frequency, for panels long on the wave scale there (nu L > 0.1, the longer
 panel of the pair), else one point at the midpoint,
 evaluated once for the pair (i, j) and reused for (j, i) (X = z_i + z_j and |Y|
 are symmetric). The log-singular part 2 nu ln r1 of dR/dz is integrated in
@@ -65,13 +65,17 @@ closed form with the Rankine part. Measured against the uniform
 frequencies); Wigley catamaran of benchmarks/bench_seakeeping.py (S/L 0.3, Fn 0.3,
 36 encounter frequencies, nu up to 31 /m): heave added mass and damping within
 7.2e-4 of each section's largest value, S0 and S2 (a switch at nu L = 0.2 gave
-5e-4 typical and 10-20 % at the twin-gap resonance spike, hence 0.05);
-``far_gauss=n_gauss`` restores the uniform rule.
+5e-4 typical and 10-20 % at the twin-gap resonance spike; 0.1 against 0.05 moves the
+heave and pitch RAOs of that catamaran and of npl-4b at S/L 0.2, Fn 0.53, S0 and S2, by at
+most 0.14 % of their peaks at any frequency); ``far_gauss=n_gauss`` restores the uniform rule.
 
 Symmetry: a symmetric single section (monohull, or scheme S0) is solved on its
 port half with the mirror image folded in like the twin (heave symmetric, sway
 and roll antisymmetric), halving the unknowns; results are returned on the
-full contour.
+full contour. A twin (S2) of symmetric demihull sections keeps the full contour's
+unknowns (the twin breaks the demihull's own symmetry), but on the compiled path its
+own-hull wave part is computed on the port half and its mirror and expanded
+(:class:`_MirroredHalf`), half the kernel work of the own hull.
 
 Speed: the Rankine part and all geometry are frequency-independent and built
 once per section; H(q) + ln q is either evaluated exactly (scipy's complex
@@ -124,6 +128,8 @@ LID_MARGIN = 0.6
 ENERGY_FLAG = 0.05
 #: Lower bound on the condition number above which a solve is flagged.
 CONDITION_FLAG = 1e7
+#: Sections per thread in one block of the compiled path (the work arrays of a block stay in cache).
+SECTION_BLOCK = 1
 
 
 _ro = read_only
@@ -351,9 +357,14 @@ def _log_integral(py, pz, ay, az, by, bz, self_mask=None):
     return val, gy, gz
 
 
+@functools.lru_cache(maxsize=16)
 def _gauss(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Gauss-Legendre points and weights of order n on [0, 1] (cached, read-only)."""
     x, w = np.polynomial.legendre.leggauss(n)
-    return 0.5 * (x + 1.0), 0.5 * w
+    x, w = 0.5 * (x + 1.0), 0.5 * w
+    x.setflags(write=False)
+    w.setflags(write=False)
+    return x, w
 
 
 @dataclass
@@ -404,6 +415,46 @@ class _Layout:
     ff_z: np.ndarray  # (S, N * G)
     ff_w: np.ndarray  # (S, N * G)
     ng: int
+
+
+@dataclass
+class _MirroredHalf:
+    """Own-hull wave part of a symmetric section taken from its port half (fast path of a twin, S2).
+
+    ``half`` is the port half's layout with its two source sets, the half itself (A) and its
+    mirror image in y = 0 (B). By the section's symmetry the full contour's influence of
+    source j at field point i is A[h(i), h(j)] if i and j are on the same side and
+    B[h(i), h(j)] otherwise (h: the port-half panel a full panel is or mirrors), so the
+    full (N, N) own-hull matrices need only the half's N^2 / 2 wave-part entries.
+    """
+
+    half: _Layout
+    flat: np.ndarray  # (N * N,) h(i) * Nh + h(j), Nh the half's panels
+    same: np.ndarray  # (N * N,) bool, i and j on the same side
+
+
+def _mirror_maps(nb: int, nl: int) -> tuple[np.ndarray, np.ndarray]:
+    """Index maps of a symmetric contour (nb body, nl lid panels, both even) onto its port half.
+
+    Full order: starboard waterline -> keel -> port waterline, then the lid from the port to
+    the starboard waterline point; the port half: keel -> port waterline (nb / 2 panels), then
+    its lid from the port waterline point to y = 0 (nl / 2). Returns ``flat`` and ``same`` of
+    :class:`_MirroredHalf`.
+    """
+    nh, lh = nb // 2, nl // 2
+    n_half = nh + lh
+    i = np.arange(nb + nl)
+    h = np.empty(nb + nl, np.intp)
+    mirrored = np.empty(nb + nl, bool)
+    h[:nh], mirrored[:nh] = nh - 1 - i[:nh], True  # starboard body mirrors the port half
+    h[nh:nb], mirrored[nh:nb] = i[nh:nb] - nh, False
+    lid = i[nb:] - nb
+    port = lid < lh
+    h[nb:] = np.where(port, nh + lid, nh + (nl - 1 - lid))
+    mirrored[nb:] = ~port
+    flat = (h[:, None] * n_half + h[None, :]).ravel()
+    same = (mirrored[:, None] == mirrored[None, :]).ravel()
+    return flat, same
 
 
 def _gauss_points(seg: dict, mult: float, off: float, n: int):
@@ -481,8 +532,8 @@ def _make_entries(seg, fy, fz, fny, fnz, mult, off, is_near, is_long, n_gauss, f
 
 
 def _build_layout(
-    y_nodes, z_nodes, lid, n_lid, twin_shift, n_gauss, far_gauss=1, near=2.0, nu_max=0.0, far_nu_l=0.05, adjacent=1.2,
-    nu_min=0.0, compiled=False,
+    y_nodes, z_nodes, lid, n_lid, twin_shift, n_gauss, far_gauss=1, near=2.0, nu_max=0.0, far_nu_l=0.1, adjacent=1.2,
+    nu_min=0.0, compiled=False, own_half=None,
 ):
     """Geometry, Rankine influences and wave-part quadrature entries for sections (S, n_nodes).
 
@@ -492,12 +543,15 @@ def _build_layout(
     itself and its neighbours) get ``n_gauss`` Gauss points for the wave part, pairs with
     d < ``near`` L get 2 points, and so do, at the frequencies where the panel is long on the
     wave scale (nu L > far_nu_l: the wave part oscillates as e^{-i nu |y|}, and the midpoint
-    rule errs by ~(nu L)^2 / 24, 1e-4 at 0.05), the others; the others get ``far_gauss``
+    rule errs by ~(nu L)^2 / 24, 4e-4 at 0.1), the others; the others get ``far_gauss``
     points at the remaining frequencies (the entries of both rules are built for the pairs
     that switch within [``nu_min``, ``nu_max``], and each entry carries the range of nu in
     which it is used). One-point far pairs are evaluated once for (i, j) and (j, i) (the
     criteria are symmetric in i and j). ``compiled``: build the entries with the numba
     builder :func:`hullblend._green.entries` (the same entries, in another order).
+    ``own_half``: the port-half layout of a symmetric contour (its own set and its mirror in
+    y = 0, built with ``n_lid / 2`` lid segments and ``twin_shift`` 0): the own set is then
+    taken from it (:class:`_MirroredHalf`) instead of being built for the full contour.
     """
     S, n_nodes = y_nodes.shape
     adjacent = min(adjacent, near)
@@ -530,6 +584,16 @@ def _build_layout(
     for mult, off in sets:
         ay, by = mult * seg["ay"] + off, mult * seg["by"] + off
         az, bz = seg["az"], seg["bz"]
+        if own_half is not None and mult > 0:  # the own set from the port half and its mirror
+            flat, same = _mirror_maps(nb, nl)
+            for full_list, parts in ((rank_phi, own_half.rank_phi), (rank_dn, own_half.rank_dn),
+                                     (rank_img, own_half.rank_img)):
+                a_, b_ = (np.asarray(x).reshape(S, -1) for x in parts)
+                full_list.append(np.where(same, a_[:, flat], b_[:, flat]).reshape(S, N, N))
+            entries.append(_MirroredHalf(own_half, flat, same))
+            gy, gz, gw = _gauss_points(seg, mult, off, n_gauss)
+            ff_y.append(gy.reshape(S, -1))
+            continue
         A = (ay[:, None, :], az[:, None, :], by[:, None, :], bz[:, None, :])
         if compiled:  # the same closed forms in numba
             from . import _green
@@ -755,7 +819,9 @@ def section_coefficients(
         Bound on the work-array size (elements) per frequency chunk.
     symmetry : bool
         Solve a symmetric single section (no twin interaction) on its port half with the
-        mirror image folded in (half the unknowns; the result is the same).
+        mirror image folded in (half the unknowns; the result is the same); for a twin of
+        symmetric sections (compiled path), compute the own-hull wave part on the port half
+        and its mirror (the same result to 1e-6, half the kernel work).
 
     Returns
     -------
@@ -865,7 +931,22 @@ def section_coefficients(
     )
     mirror = use_twin or half
     nh = nb // 2
-    if half:
+    # a twin of symmetric demihull sections (compiled path): the own-hull part from the port half
+    twin_half = (
+        symmetry and use_twin and method == "fast" and not is_closed and nb % 2 == 0 and nl % 2 == 0
+        and np.allclose(y[:, ::-1], -y, atol=1e-12 * scale, rtol=0)
+        and np.allclose(z[:, ::-1], z, atol=1e-12 * scale, rtol=0)
+    )
+    if twin_half:
+        lay_half = _build_layout(
+            y[:, nh:], z[:, nh:], use_lid, nl // 2, 0.0, int(n_gauss), int(far_gauss), float(near), float(nu.max()),
+            nu_min=float(nu.min()), compiled=True,
+        )
+        lay = _build_layout(
+            y, z, use_lid, nl, sep, int(n_gauss), int(far_gauss), float(near), float(nu.max()),
+            nu_min=float(nu.min()), compiled=True, own_half=lay_half,
+        )
+    elif half:
         lay = _build_layout(
             y[:, nh:], z[:, nh:], use_lid, nl // 2, 0.0, int(n_gauss), int(far_gauss), float(near), float(nu.max()),
             nu_min=float(nu.min()), compiled=method == "fast",
@@ -979,7 +1060,11 @@ def _solve_fast(lay: _Layout, nu: np.ndarray, groups: list, mirror: bool, rhs_so
     The kernel accumulates the wave part (:func:`hullblend._green.accumulate_pf`), and
     :func:`hullblend._green.solve` adds the closed-form parts, solves every (section,
     frequency) system and forms the body potentials and far-field amplitudes, in parallel
-    over sections (no (S, F, N, N) matrices in numpy).
+    over sections (no (S, F, N, N) matrices in numpy). Sections go in blocks of
+    :data:`SECTION_BLOCK` per thread, so that the wave-part work arrays (a few MB per block)
+    are reused from block to block and stay in cache instead of being faulted in fresh.
+    With a :class:`_MirroredHalf` own set (a twin of symmetric sections) the own-hull part is
+    computed on the port half and expanded (:func:`hullblend._green.expand_mirrored`).
     """
     from . import _green
 
@@ -991,52 +1076,97 @@ def _solve_fast(lay: _Layout, nu: np.ndarray, groups: list, mirror: bool, rhs_so
     perm = np.argsort(nu, axis=1, kind="stable")
     rows = np.arange(S)[:, None]
     nu = np.ascontiguousarray(nu[rows, perm])
-    separate = mirror and len(groups) > 1
-    parts = None
-    if separate:  # own and mirror parts once, combined per symmetry group
-        parts = []
-        for k in range(2):
-            tp = np.zeros((S, nbs * N, F), complex)
-            td = np.zeros((S, N * N, F), complex)
-            _green.accumulate_pf(lay.entries[k], nu, tab, 1.0, nbs, N, tp, td)
-            parts.append((tp, td))
-    for eps, idx in groups:
-        factors = (1.0, float(eps)) if mirror else (1.0,)
-        if parts is not None:
-            tp = parts[0][0] + eps * parts[1][0]
-            td = parts[0][1] + eps * parts[1][1]
-        else:
-            tp = np.zeros((S, nbs * N, F), complex)
-            td = np.zeros((S, N * N, F), complex)
-            for k, f in enumerate(factors):
-                _green.accumulate_pf(lay.entries[k], nu, tab, f, nbs, N, tp, td)
-        rank_phi = sum(f * lay.rank_phi[k][:, :nbs] for k, f in enumerate(factors)).reshape(S, nbs * N)
-        rank_dn = sum(f * lay.rank_dn[k] for k, f in enumerate(factors)).reshape(S, N * N)
-        fnz_img = (lay.field_nz[:, :, None] * sum(f * lay.rank_img[k] for k, f in enumerate(factors))).reshape(S, N * N)
-        rhs = np.zeros((S, N, idx.size))
-        rhs[:, :nbs, :] = rhs_solve[:, :, idx]
-        pot, farv, est, singular = _green.solve(
-            tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, lay.ff_y[0], lay.ff_y[1] if mirror else None,
-            lay.ff_z, lay.ff_w, float(eps) if mirror else 0.0, lay.ng, nbs,
-        )
-        bad = ~np.isfinite(est) | (est > CONDITION_FLAG)
-        if np.any(singular):  # least squares where the elimination met an exactly singular matrix
-            fm, fp = _far_field(lay, 0, nu)
-            if mirror:
-                tm, tq = _far_field(lay, 1, nu)
-                fm, fp = fm + eps * tm, fp + eps * tq
-            for s_, f in zip(*np.nonzero(singular)):
-                mat = (td[s_, :, f] + rank_dn[s_] + 2.0 * nu[s_, f] * fnz_img[s_]).reshape(N, N)
-                x = np.linalg.lstsq(mat, rhs[s_], rcond=None)[0]
-                x = np.where(np.isfinite(x), x, 0.0)
-                pot[s_, f] = ((tp[s_, :, f] + rank_phi[s_]).reshape(nbs, N) @ x).T
-                farv[s_, f, :, 0] = fm[s_, f] @ x
-                farv[s_, f, :, 1] = fp[s_, f] @ x
-            bad |= singular
-        flagged[rows, perm] |= bad
-        r3 = rows[:, :, None]
-        potential[r3, perm[:, :, None], idx[None, None, :], :] = pot
-        far[r3, perm[:, :, None], idx[None, None, :], :] = farv
+    own = lay.entries[0]
+    from_half = isinstance(own, _MirroredHalf)
+    separate = mirror and len(groups) > 1  # own and mirror parts once, combined per symmetry group
+    block = max(1, SECTION_BLOCK * _green.threads())
+    n_work = min(block, S)
+
+    def buffers(rows_p: int, cols: int) -> tuple[np.ndarray, np.ndarray]:
+        return np.empty((n_work, rows_p * cols, F), complex), np.empty((n_work, cols * cols, F), complex)
+
+    out_p, out_d = buffers(nbs, N)
+    if separate:
+        own_p, own_d = buffers(nbs, N)
+        twin_p, twin_d = buffers(nbs, N)
+    if from_half:
+        half = own.half
+        n_half = half.nb + half.nl
+        half_parts = [buffers(half.nb, n_half) for _ in range(2)]
+        flat_p, same_p = np.ascontiguousarray(own.flat[: nbs * N]), np.ascontiguousarray(own.same[: nbs * N])
+    no_twin = np.zeros((0, 0, 0), complex)
+
+    def expand(b: int, tp: np.ndarray, td: np.ndarray) -> None:
+        (ap, ad), (bp, bd) = half_parts
+        _green.expand_mirrored(ap[:b], bp[:b], flat_p, same_p, no_twin, 0.0, tp)
+        _green.expand_mirrored(ad[:b], bd[:b], own.flat, own.same, no_twin, 0.0, td)
+
+    for lo in range(0, S, block):
+        hi = min(S, lo + block)
+        b = hi - lo
+        sl = slice(lo, hi)
+        if from_half:  # the half (A) and its mirror (B)
+            for k, (hp, hd) in enumerate(half_parts):
+                hp[:b] = 0.0
+                hd[:b] = 0.0
+                _green.accumulate_pf(half.entries[k], nu, tab, 1.0, half.nb, n_half, hp[:b], hd[:b], (lo, hi))
+        if separate:
+            if from_half:
+                expand(b, own_p[:b], own_d[:b])
+            else:
+                own_p[:b] = 0.0
+                own_d[:b] = 0.0
+                _green.accumulate_pf(own, nu, tab, 1.0, nbs, N, own_p[:b], own_d[:b], (lo, hi))
+            twin_p[:b] = 0.0
+            twin_d[:b] = 0.0
+            _green.accumulate_pf(lay.entries[1], nu, tab, 1.0, nbs, N, twin_p[:b], twin_d[:b], (lo, hi))
+        for eps, idx in groups:
+            factors = (1.0, float(eps)) if mirror else (1.0,)
+            tp, td = out_p[:b], out_d[:b]
+            if separate:
+                np.multiply(twin_p[:b], eps, out=tp)
+                tp += own_p[:b]
+                np.multiply(twin_d[:b], eps, out=td)
+                td += own_d[:b]
+            else:
+                if from_half:
+                    expand(b, tp, td)
+                else:
+                    tp[...] = 0.0
+                    td[...] = 0.0
+                    _green.accumulate_pf(own, nu, tab, 1.0, nbs, N, tp, td, (lo, hi))
+                if mirror:
+                    _green.accumulate_pf(lay.entries[1], nu, tab, float(eps), nbs, N, tp, td, (lo, hi))
+            rank_phi = sum(f * lay.rank_phi[k][sl, :nbs] for k, f in enumerate(factors)).reshape(b, nbs * N)
+            rank_dn = sum(f * lay.rank_dn[k][sl] for k, f in enumerate(factors)).reshape(b, N * N)
+            fnz_img = (lay.field_nz[sl, :, None] * sum(f * lay.rank_img[k][sl] for k, f in enumerate(factors))
+                       ).reshape(b, N * N)
+            rhs = np.zeros((b, N, idx.size))
+            rhs[:, :nbs, :] = rhs_solve[sl][:, :, idx]
+            pot, farv, est, singular = _green.solve(
+                tp, td, rank_phi, rank_dn, fnz_img, nu[sl], rhs, lay.ff_y[0][sl],
+                lay.ff_y[1][sl] if mirror else None, lay.ff_z[sl], lay.ff_w[sl], float(eps) if mirror else 0.0,
+                lay.ng, nbs,
+            )
+            bad = ~np.isfinite(est) | (est > CONDITION_FLAG)
+            if np.any(singular):  # least squares where the elimination met an exactly singular matrix
+                fm, fp = _far_field(lay, 0, nu)
+                if mirror:
+                    tm, tq = _far_field(lay, 1, nu)
+                    fm, fp = fm + eps * tm, fp + eps * tq
+                for s_, f in zip(*np.nonzero(singular)):
+                    mat = (td[s_, :, f] + rank_dn[s_] + 2.0 * nu[lo + s_, f] * fnz_img[s_]).reshape(N, N)
+                    x = np.linalg.lstsq(mat, rhs[s_], rcond=None)[0]
+                    x = np.where(np.isfinite(x), x, 0.0)
+                    pot[s_, f] = ((tp[s_, :, f] + rank_phi[s_]).reshape(nbs, N) @ x).T
+                    farv[s_, f, :, 0] = fm[lo + s_, f] @ x
+                    farv[s_, f, :, 1] = fp[lo + s_, f] @ x
+                bad |= singular
+            pb = perm[sl]
+            rb = np.arange(lo, hi)[:, None]
+            flagged[rb, pb] |= bad
+            potential[rb[:, :, None], pb[:, :, None], idx[None, None, :], :] = pot
+            far[rb[:, :, None], pb[:, :, None], idx[None, None, :], :] = farv
 
 
 def _resolve_method(method: str) -> str:

@@ -416,6 +416,24 @@ def test_symmetric_half_solve_equals_full_contour():
     assert np.allclose(a["far_field"], b["far_field"], rtol=1e-7, atol=1e-7 * np.abs(b["far_field"]).max())
 
 
+@pytest.mark.skipif(not HAS_NUMBA, reason="the twin half-contour path is on the compiled path")
+@pytest.mark.parametrize("lid", ["always", False])
+def test_symmetric_twin_from_half_equals_full_contour(lid):
+    """A twin of symmetric demihull sections takes its own-hull wave part from the port half and its
+    mirror (compiled path); the result equals the full-contour solve. Tolerance 1e-6 relative: the same
+    pairs and quadrature, except pair distances sitting exactly on the near/far threshold on the
+    regular lid grid, where round-off may pick the other rule (measured 2e-7 with the lid, 4e-16
+    without)."""
+    y, z = rectangle(1.2, 0.5, 12)
+    om = np.array([0.7, 1.9, 4.0])
+    modes = ("sway", "heave", "roll")
+    a = section_coefficients(y, z, om, modes=modes, separation=3.0, lid=lid, symmetry=True, method="fast")
+    b = section_coefficients(y, z, om, modes=modes, separation=3.0, lid=lid, symmetry=False, method="fast")
+    for key in ("added_mass", "damping", "potential", "far_field"):
+        scale = np.abs(b[key]).max()
+        assert np.allclose(a[key], b[key], rtol=1e-6, atol=1e-6 * scale), key
+
+
 def test_mixed_open_and_submerged_sections():
     """StripSections holding open contours and a closed (bulb) contour: each kind solved as such (the
     closed one without a lid), results equal to solving them alone."""
