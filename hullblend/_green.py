@@ -71,11 +71,17 @@ def _k_series(s: float, t: float, small: bool) -> complex:
 
 @numba.njit(cache=True, fastmath=True, parallel=True)
 def _kernel(sec, pair, X, Ya, sg, lnr, theta, w, fny, fnz, n_single, pair2, w2, fny2, fnz2, sg2, nu_lo, nu_hi,
-            nu, lnnu, tab, s0, hs, ns_, t0, ht, nt_, factor, n_phi, phi, dn, order, offsets, s_base):
+            nu, lnnu, tab, s0, hs, ns_, t0, ht, nt_, factor, n_phi, phi, dn, order, offsets, s_base,
+            src, py, pz, qy, qz, n_col):
     """Accumulate factor * (wave-part influences) into phi (S_b, n_phi, F) and dn (S_b, N*N, F), complex.
 
     ``offsets`` spans a block of consecutive sections starting at section ``s_base``
     (row s - s_base of ``phi`` and ``dn``; ``nu`` and ``lnnu`` are indexed by the section itself).
+    The propagating factor e^{nu X} e^{i nu Y} of an entry is separable, the product of
+    e^{nu z + i nu y} at its field point (``py``, ``pz``, (S, n_col), field i = pair // n_col)
+    and e^{nu zeta - i nu eta} at its source point ``src`` (``qy``, ``qz``, (S, n_q)): both are
+    tabulated per section and frequency once, instead of an exponential and a sine and cosine
+    per entry and frequency.
 
     Sections run in parallel threads (``order`` groups the entries by section,
     ``offsets[s]:offsets[s + 1]`` being section s's; a section's entries write only
@@ -89,7 +95,7 @@ def _kernel(sec, pair, X, Ya, sg, lnr, theta, w, fny, fnz, n_single, pair2, w2, 
     for sidx in numba.prange(offsets.size - 1):
         _section(sidx, sec, pair, X, Ya, sg, lnr, theta, w, fny, fnz, n_single, pair2, w2, fny2, fnz2, sg2,
                  nu_lo, nu_hi, nu, lnnu, tab, s0, hs, ns_, t0, ht, nt_, factor, n_phi, phi, dn, order, offsets, n_f, two_pi,
-                 s_base)
+                 s_base, src, py, pz, qy, qz, n_col)
 
 
 @numba.njit(cache=True, fastmath=True, inline="always")
@@ -111,7 +117,7 @@ def _exp_neg(x: float) -> float:
 @numba.njit(cache=True, fastmath=True)
 def _section(sidx, sec, pair, X, Ya, sg, lnr, theta, w, fny, fnz, n_single, pair2, w2, fny2, fnz2, sg2,
              nu_lo, nu_hi, nu, lnnu, tab, s0, hs, ns_, t0, ht, nt_, factor, n_phi, phi, dn, order, offsets, n_f, two_pi,
-             s_base):
+             s_base, src, py, pz, qy, qz, n_col):
     """The entries of one section (see :func:`_kernel`).
 
     ``nu`` must be sorted ascending in each section's row: an entry's frequencies
@@ -127,6 +133,27 @@ def _section(sidx, sec, pair, X, Ya, sg, lnr, theta, w, fny, fnz, n_single, pair
     nur = nu[s_]
     lnr_ = lnnu[s_]
     out = s_ - s_base
+    # separable propagating factors at the field points (P) and source points (Q), per frequency
+    n_p = py.shape[1]
+    n_q = qy.shape[1]
+    p_re = np.empty((n_p, n_f))
+    p_im = np.empty((n_p, n_f))
+    q_re = np.empty((n_q, n_f))
+    q_im = np.empty((n_q, n_f))
+    for i in range(n_p):
+        for f in range(n_f):
+            v = nur[f]
+            ee = _exp_neg(v * pz[s_, i])
+            sa, ca = _sincos(v * py[s_, i])
+            p_re[i, f] = ee * ca
+            p_im[i, f] = ee * sa
+    for i in range(n_q):
+        for f in range(n_f):
+            v = nur[f]
+            ee = _exp_neg(v * qz[s_, i])
+            sa, ca = _sincos(v * qy[s_, i])
+            q_re[i, f] = ee * ca
+            q_im[i, f] = -ee * sa
     for k in range(offsets[sidx], offsets[sidx + 1]):
         e = order[k]
         p = pair[e]
@@ -135,7 +162,11 @@ def _section(sidx, sec, pair, X, Ya, sg, lnr, theta, w, fny, fnz, n_single, pair
             ft = nt_ - 1.000001
         j = int(ft)
         b = ft - j
-        we, xe, yae, sge, ny, nz, th, lr = w[e] * factor, X[e], Ya[e], sg[e], fny[e], fnz[e], theta[e], lnr[e]
+        we, sge, ny, nz, th, lr = w[e] * factor, sg[e], fny[e], fnz[e], theta[e], lnr[e]
+        pr_row = p_re[p // n_col]
+        pi_row = p_im[p // n_col]
+        qr_row = q_re[src[e]]
+        qi_row = q_im[src[e]]
         # the frequencies of this entry (nu sorted ascending per section): nu_lo < nu <= nu_hi
         fa = np.searchsorted(nur, nu_lo[e], side="right")
         fb = np.searchsorted(nur, nu_hi[e], side="right")
@@ -185,10 +216,10 @@ def _section(sidx, sec, pair, X, Ya, sg, lnr, theta, w, fny, fnz, n_single, pair
             lv = lnr_[f]
             kr = kbr[f]
             ki = kbi[f]
-            ee = two_pi * _exp_neg(v * xe)
-            sa, ca = _sincos(v * yae)
-            c = ee * ca
-            sn = ee * sa
+            # 2 pi e^{nu X} (cos nu|Y|, sin nu|Y|) = 2 pi (Re, sg Im) of P Q (Y = y - eta)
+            a_r, a_i, b_r, b_i = pr_row[f], pi_row[f], qr_row[f], qi_row[f]
+            c = two_pi * (a_r * b_r - a_i * b_i)
+            sn = two_pi * sge * (a_r * b_i + a_i * b_r)
             rvr = -2.0 * kr + 2.0 * lv + sn
             rvi = c
             rzr = v * (-2.0 * (kr - lv) + sn)
@@ -253,7 +284,7 @@ def accumulate_pf(ent: Any, nu: np.ndarray, tab: Any, factor: float, nb: int, N:
         ent.sec, ent.pair, ent.X, ent.Ya, ent.sg, ent.lnr, ent.theta, ent.w, ent.fny, ent.fnz,
         ent.n_single, ent.pair2, ent.w2, ent.fny2, ent.fnz2, ent.sg2, ent.nu_lo, ent.nu_hi, nu, np.log(nu),
         tab.by_angle, tab.s0, tab.hs, tab.ns, tab.t0, tab.ht, tab.nt, factor, nb * N, tp, td, order,
-        offsets[lo:hi + 1], lo,
+        offsets[lo:hi + 1], lo, ent.src, ent.py, ent.pz, ent.qy, ent.qz, N,
     )
 
 
@@ -566,6 +597,7 @@ def _polar(Xr, Y):
 def _entries_compiled(cls, wave_nu, fy, fz, fny, fnz, ay, az, by, bz, length, mult, off,
                       xn, wn, xl, wl, xf, wf, single, upper_k):
     S, N, _ = cls.shape
+    n_pts = xn.size + xl.size + xf.size  # source points per panel: the near, long and far rules in turn
     cm = np.zeros(S, np.intp)
     cs = np.zeros(S, np.intp)
     for s_ in numba.prange(S):
@@ -608,6 +640,7 @@ def _entries_compiled(cls, wave_nu, fy, fz, fny, fnz, ay, az, by, bz, length, mu
     enz = np.empty(E)
     lo = np.full(E, -1.0)
     hi = np.full(E, np.inf)
+    src = np.empty(E, np.intp)
     pair2 = np.empty(n_sing, np.intp)
     w2 = np.empty(n_sing)
     fny2 = np.empty(n_sing)
@@ -626,11 +659,11 @@ def _entries_compiled(cls, wave_nu, fy, fz, fny, fnz, ay, az, by, bz, length, mu
                 for part in range(2):
                     if part == 0:  # multi-point entries
                         if c == 0:
-                            xs, ws = xn, wn
+                            xs, ws, first = xn, wn, 0
                         elif c == 1 or c == 2:
-                            xs, ws = xl, wl
+                            xs, ws, first = xl, wl, xn.size
                         elif not single:
-                            xs, ws = xf, wf
+                            xs, ws, first = xf, wf, xn.size + xl.size
                         else:
                             continue
                         for g in range(xs.size):
@@ -639,6 +672,7 @@ def _entries_compiled(cls, wave_nu, fy, fz, fny, fnz, ay, az, by, bz, length, mu
                             Xr[m] = fz[s_, i] + (a_z + (b_z - a_z) * xs[g])
                             Y[m] = fy[s_, i] - (a_y + (b_y - a_y) * xs[g])
                             w[m] = ln * ws[g]
+                            src[m] = j * n_pts + first + g
                             eny[m] = fny[s_, i]
                             enz[m] = fnz[s_, i]
                             if c == 2:
@@ -652,6 +686,7 @@ def _entries_compiled(cls, wave_nu, fy, fz, fny, fnz, ay, az, by, bz, length, mu
                         Xr[q] = fz[s_, i] + (a_z + (b_z - a_z) * xf[0])
                         Y[q] = fy[s_, i] - (a_y + (b_y - a_y) * xf[0])
                         w[q] = ln * wf[0]
+                        src[q] = j * n_pts + xn.size + xl.size
                         eny[q] = fny[s_, i]
                         enz[q] = fnz[s_, i]
                         if c == 2:
@@ -664,7 +699,7 @@ def _entries_compiled(cls, wave_nu, fy, fz, fny, fnz, ay, az, by, bz, length, mu
                         q += 1
     X, Ya, sg, lnr, theta = _polar(Xr, Y)
     sg2 = sg[n_multi:] * (-1.0 if mult > 0 else 1.0)
-    return sec, pair, X, Ya, sg, lnr, theta, w, eny, enz, n_multi, pair2, w2, fny2, fnz2, sg2, lo, hi
+    return sec, pair, X, Ya, sg, lnr, theta, w, eny, enz, n_multi, pair2, w2, fny2, fnz2, sg2, lo, hi, src
 
 
 def entries(cls: np.ndarray, wave_nu: np.ndarray, fy: np.ndarray, fz: np.ndarray, fny: np.ndarray, fnz: np.ndarray,
@@ -690,15 +725,21 @@ def entries(cls: np.ndarray, wave_nu: np.ndarray, fy: np.ndarray, fz: np.ndarray
     Returns
     -------
     tuple
-        The fields of ``hydrodynamics._Entries`` in order, then nu_lo, nu_hi.
+        The fields of ``hydrodynamics._Entries`` in order, then nu_lo, nu_hi, and the kernel's
+        separable-factor points: src (E,), the source point of each entry in qy, qz (S, N * G),
+        G the points of the three rules together (near, long, far) per panel.
     """
     (xn, wn), (xl, wl), (xf, wf) = gauss
     c = np.ascontiguousarray
+    t = np.concatenate([xn, xl, xf])
+    ay, by = mult * seg["ay"] + off, mult * seg["by"] + off
+    qy = c((ay[..., None] + (by - ay)[..., None] * t).reshape(ay.shape[0], -1))
+    qz = c((seg["az"][..., None] + (seg["bz"] - seg["az"])[..., None] * t).reshape(ay.shape[0], -1))
     return _entries_compiled(
         c(cls, dtype=np.int8), c(wave_nu, dtype=float), c(fy), c(fz), c(fny), c(fnz), c(seg["ay"]), c(seg["az"]),
         c(seg["by"]), c(seg["bz"]), c(seg["length"]), float(mult), float(off), c(xn), c(wn), c(xl), c(wl), c(xf),
         c(wf), bool(single), 0 if mult < 0 else 1,
-    )
+    ) + (qy, qz)
 
 
 @numba.njit(cache=True, inline="always")

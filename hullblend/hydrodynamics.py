@@ -394,6 +394,11 @@ class _Entries:
     nu_hi: np.ndarray | None = None
     order: np.ndarray | None = None  # compiled kernel: entries grouped by section (set on first use)
     offsets: np.ndarray | None = None
+    src: np.ndarray | None = None  # compiled kernel: (E,) source point of each entry in qy, qz
+    qy: np.ndarray | None = None  # (S, n_q) source points of the set (every rule's Gauss points), m
+    qz: np.ndarray | None = None
+    py: np.ndarray | None = None  # (S, N) field points, m
+    pz: np.ndarray | None = None
 
 
 @dataclass
@@ -643,7 +648,8 @@ def _build_layout(
             n_long = min(max(2, far_gauss), n_gauss)
             f = _green.entries(cls, far_nu_l / lmax, fy, fz, fny, fnz, seg, mult, off,
                                (_gauss(n_gauss), _gauss(n_long), _gauss(far_gauss)), far_gauss == 1)
-            entries.append(_Entries(*f[:16], nu_lo=f[16], nu_hi=f[17]))
+            entries.append(_Entries(*f[:16], nu_lo=f[16], nu_hi=f[17], src=f[18], qy=f[19], qz=f[20],
+                                    py=np.ascontiguousarray(fy), pz=np.ascontiguousarray(fz)))
         else:
             entries.append(_make_entries(seg, fy, fz, fny, fnz, mult, off, is_near, is_long, n_gauss, far_gauss,
                                          is_wave, far_nu_l / lmax))
