@@ -114,6 +114,20 @@ def _exp_neg(x: float) -> float:
     return y * y
 
 
+@numba.njit(cache=True, fastmath=True, inline="always")
+def _phase_factors(y, z, nu, sign):
+    """e^{nu z} (cos nu y, sign sin nu y) at points (y, z) for every nu: two arrays (n_points, n_nu)."""
+    re = np.empty((y.size, nu.size))
+    im = np.empty((y.size, nu.size))
+    for i in range(y.size):
+        for f in range(nu.size):
+            ee = _exp_neg(nu[f] * z[i])
+            sa, ca = _sincos(nu[f] * y[i])
+            re[i, f] = ee * ca
+            im[i, f] = sign * ee * sa
+    return re, im
+
+
 @numba.njit(cache=True, fastmath=True)
 def _section(sidx, sec, pair, X, Ya, sg, lnr, theta, w, fny, fnz, n_single, pair2, w2, fny2, fnz2, sg2,
              nu_lo, nu_hi, nu, lnnu, tab, s0, hs, ns_, t0, ht, nt_, factor, n_phi, phi, dn, order, offsets, n_f, two_pi,
@@ -134,26 +148,8 @@ def _section(sidx, sec, pair, X, Ya, sg, lnr, theta, w, fny, fnz, n_single, pair
     lnr_ = lnnu[s_]
     out = s_ - s_base
     # separable propagating factors at the field points (P) and source points (Q), per frequency
-    n_p = py.shape[1]
-    n_q = qy.shape[1]
-    p_re = np.empty((n_p, n_f))
-    p_im = np.empty((n_p, n_f))
-    q_re = np.empty((n_q, n_f))
-    q_im = np.empty((n_q, n_f))
-    for i in range(n_p):
-        for f in range(n_f):
-            v = nur[f]
-            ee = _exp_neg(v * pz[s_, i])
-            sa, ca = _sincos(v * py[s_, i])
-            p_re[i, f] = ee * ca
-            p_im[i, f] = ee * sa
-    for i in range(n_q):
-        for f in range(n_f):
-            v = nur[f]
-            ee = _exp_neg(v * qz[s_, i])
-            sa, ca = _sincos(v * qy[s_, i])
-            q_re[i, f] = ee * ca
-            q_im[i, f] = -ee * sa
+    p_re, p_im = _phase_factors(py[s_], pz[s_], nur, 1.0)
+    q_re, q_im = _phase_factors(qy[s_], qz[s_], nur, -1.0)
     for k in range(offsets[sidx], offsets[sidx + 1]):
         e = order[k]
         p = pair[e]
