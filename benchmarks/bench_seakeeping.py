@@ -5,8 +5,9 @@
 
 Times ``hullblend.seakeeping.seakeeping`` for the Wigley catamaran of seed 002 (L 2.5 m, B 0.351 m,
 T 0.139 m, S/L 0.3, Fn 0.3, head seas) with 20 sections x 20 segments and 36 frequencies, for each
-interaction scheme (none = S0, 2d = S2) and both together (one catamaran evaluation of the optimiser's
-kind), with a per-stage breakdown; then Capytaine (3D BEM, zero speed, lid) on the same hull, heave and
+interaction scheme (none = S0, 2d = S2) on a new hull object each time (an optimiser's candidate:
+nothing cached), and both schemes on one new hull (its strip sections and hydrostatics, cached per
+hull object, computed once), with a per-stage breakdown; then Capytaine (3D BEM, zero speed, lid) on the same hull, heave and
 pitch radiation plus diffraction, at ``--capytaine-freqs`` of the same frequencies (every one with
 ``--capytaine-freqs 36``), and prints the time per frequency of each and their ratio. Wall and CPU
 times are printed: the machine may be shared.
@@ -91,14 +92,24 @@ def main() -> None:
     seakeeping(hull, fn, interaction="2d", **kw)  # warm-up (tables, imports)
     print(f"Wigley catamaran S/L {s_over_l}, Fn {fn}, {a.sections} sections x {a.segments} segments, {a.freqs} frequencies")
     per = {}
+
+    def new_hull():  # the same surface as a new object: nothing cached for it yet
+        return hull.with_points(hull.points)
+
     for scheme in ("none", "2d"):
-        _, wall, cpu = timed(lambda s=scheme: seakeeping(hull, fn, interaction=s, **kw), a.repeat)
+        _, wall, cpu = timed(lambda s=scheme: seakeeping(new_hull(), fn, interaction=s, **kw), a.repeat)
         per[scheme] = wall
         print(f"  seakeeping interaction={scheme:4s}: {wall * 1e3:8.1f} ms wall {cpu * 1e3:8.1f} ms CPU"
-              f"   ({wall / a.freqs * 1e3:.2f} ms per frequency)")
-    _, wall, cpu = timed(lambda: [seakeeping(hull, fn, interaction=s, **kw) for s in ("none", "2d")], a.repeat)
-    print(f"  one catamaran evaluation, both schemes: {wall * 1e3:8.1f} ms wall {cpu * 1e3:8.1f} ms CPU "
-          f"(goal < 100 ms, stretch 50 ms)")
+              f"   ({wall / a.freqs * 1e3:.2f} ms per frequency; new hull)")
+
+    def both():
+        h = new_hull()
+        return [seakeeping(h, fn, interaction=s, **kw) for s in ("none", "2d")]
+
+    _, wall, cpu = timed(both, a.repeat)
+    print(f"  one catamaran evaluation, both schemes on one new hull: {wall * 1e3:8.1f} ms wall {cpu * 1e3:8.1f} ms "
+          f"CPU (goal < 100 ms, stretch 50 ms); the two schemes on separate new hulls: "
+          f"{(per['none'] + per['2d']) * 1e3:.1f} ms wall")
     # breakdown of the 2d evaluation: time the section solver inside the same calls
     import hullblend.hydrodynamics as hydro_mod
 
@@ -113,14 +124,14 @@ def main() -> None:
 
     hydro_mod.section_hydrodynamics = wrapped
     try:
-        _, _, cpu2d = timed(lambda: seakeeping(hull, fn, interaction="2d", **kw), a.repeat)
+        _, _, cpu2d = timed(lambda: seakeeping(new_hull(), fn, interaction="2d", **kw), a.repeat)
     finally:
         hydro_mod.section_hydrodynamics = original
     t_solver = min(solver_time)
     length = hydrostatics(hull).length_wl
     w = fnd * math.sqrt(9.81 / length)
-    _, _, t_hs = timed(lambda: hydrostatics(hull, n_sections=3), a.repeat)
-    _, _, t_sec = timed(lambda: strip_sections(hull, a.sections, a.segments), a.repeat)
+    _, _, t_hs = timed(lambda: hydrostatics(new_hull(), n_sections=3), a.repeat)
+    _, _, t_sec = timed(lambda: strip_sections(new_hull(), a.sections, a.segments), a.repeat)
     print(f"  breakdown (2d, CPU): section solver {t_solver * 1e3:.1f} ms; the rest {(cpu2d - t_solver) * 1e3:.1f} ms "
           f"(of which hydrostatics {t_hs * 1e3:.1f} ms, sections {t_sec * 1e3:.1f} ms)")
     if a.no_capytaine:

@@ -23,20 +23,24 @@ new hulls, arrays are read-only.
 
 from __future__ import annotations
 
+import functools
+import inspect
 import json
 import os
 import tempfile
 import weakref
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import MappingProxyType
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 from scipy.interpolate import Akima1DInterpolator
 
 from .errors import HullInputError
+
+_T = TypeVar("_T")
 
 __all__ = [
     "Hull",
@@ -44,6 +48,7 @@ __all__ = [
     "hull_from_half",
     "refine",
     "analysis_hull",
+    "cached_per_hull",
     "cut_contours",
     "cut_section",
     "cut_sections",
@@ -475,9 +480,39 @@ def refine(hull: Hull, girth: int = 2, longitudinal: int = 2) -> Hull:
 #: Minimum grid the analyses work on: coarser hulls are refined by :func:`analysis_hull`.
 ANALYSIS_MIN_STATIONS = 57
 ANALYSIS_MIN_GIRTH = 49
-_ANALYSIS_CACHE: weakref.WeakKeyDictionary[Hull, Hull] = weakref.WeakKeyDictionary()
+def cached_per_hull(func: Callable[..., _T]) -> Callable[..., _T]:
+    """Memoise ``func(hull, ...)`` per (immutable) hull object and hashable arguments.
+
+    A :class:`Hull` never changes after it is made, and the products cached with this
+    (the refined analysis hull, hydrostatics, strip sections) are immutable too, so a
+    second evaluation of the same hull (another speed, heading or interaction scheme, the
+    resistance after the seakeeping) reuses them. The cache holds the hull weakly: it
+    goes when the hull does. Calls with unhashable arguments are not cached.
+    """
+    signature = inspect.signature(func)
+    cache: weakref.WeakKeyDictionary[Hull, dict] = weakref.WeakKeyDictionary()
+
+    @functools.wraps(func)
+    def wrapper(hull: Hull, *args: Any, **kwargs: Any) -> _T:
+        if not isinstance(hull, Hull):
+            return func(hull, *args, **kwargs)
+        bound = signature.bind(hull, *args, **kwargs)
+        bound.apply_defaults()
+        key = tuple(bound.arguments.items())[1:]
+        try:
+            per_hull = cache.setdefault(hull, {})
+            hit = per_hull.get(key)
+        except TypeError:  # an unhashable argument
+            return func(hull, *args, **kwargs)
+        if hit is None:
+            hit = per_hull[key] = func(hull, *args, **kwargs)
+        return hit
+
+    wrapper.cache_clear = cache.clear  # type: ignore[attr-defined]
+    return wrapper
 
 
+@cached_per_hull
 def analysis_hull(hull: Hull) -> Hull:
     """The hull the analyses work on: refined by splines until it has at least
     ``ANALYSIS_MIN_STATIONS`` girth lines and ``ANALYSIS_MIN_GIRTH`` longitudinal lines.
@@ -488,14 +523,9 @@ def analysis_hull(hull: Hull) -> Hull:
     Refinement commutes with scaling, so blending factors found on the refined
     hull hold for the coarse one.
     """
-    cached = _ANALYSIS_CACHE.get(hull)
-    if cached is not None:
-        return cached
     fl = max(1, -(-(ANALYSIS_MIN_STATIONS - 1) // (hull.n_stations - 1)))
     fg = max(1, -(-(ANALYSIS_MIN_GIRTH - 1) // (hull.n_girth - 1)))
-    out = hull if fl == 1 and fg == 1 else refine(hull, girth=fg, longitudinal=fl)
-    _ANALYSIS_CACHE[hull] = out
-    return out
+    return hull if fl == 1 and fg == 1 else refine(hull, girth=fg, longitudinal=fl)
 
 
 # ------------------------------------------------------------ triangulation

@@ -23,6 +23,7 @@ from .errors import HullInputError
 from .geometry import (
     Hull,
     analysis_hull,
+    cached_per_hull,
     clip_triangles_below,
     cut_sections,
     deck_triangles,
@@ -122,6 +123,7 @@ def _waterplane(segments: np.ndarray) -> dict[str, float]:
     return dict(area=a, xc=xc, yc=yc, ixx=jyy - a * yc * yc, iyy=jxx - a * xc * xc)
 
 
+@cached_per_hull
 def hydrostatics(
     hull: Hull,
     waterline_z: float | None = None,

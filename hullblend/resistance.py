@@ -87,7 +87,6 @@ from __future__ import annotations
 import functools
 import logging
 import math
-import weakref
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -95,7 +94,15 @@ import numpy as np
 
 from .conventions import GRAVITY, NU_SEA_WATER, RHO_SEA_WATER
 from .errors import HullInputError
-from .geometry import Hull, analysis_hull, clip_triangles_below, cut_sections, read_only, surface_triangles
+from .geometry import (
+    Hull,
+    analysis_hull,
+    cached_per_hull,
+    clip_triangles_below,
+    cut_sections,
+    read_only,
+    surface_triangles,
+)
 from .hydrostatics import hydrostatics
 
 __all__ = [
@@ -578,6 +585,7 @@ def _widths(ys: np.ndarray, zs: np.ndarray, levels: np.ndarray) -> tuple[np.ndar
     return np.where(miss, np.nan, ymax), np.where(miss, np.nan, ymin)
 
 
+@cached_per_hull
 def centreplane_offsets(hull: Hull, n_x: int = DEFAULT_N_X, n_z: int = DEFAULT_N_Z) -> CentreplaneOffsets:
     """Sample a hull's wetted part to the equally spaced x-z table Michell's integral needs.
 
@@ -601,10 +609,6 @@ def centreplane_offsets(hull: Hull, n_x: int = DEFAULT_N_X, n_z: int = DEFAULT_N
     """
     if n_x < 3 or n_x % 2 == 0 or n_z < 3 or n_z % 2 == 0:
         raise HullInputError(f"offsets: n_x and n_z must be odd and >= 3, got {n_x}, {n_z}")
-    key = (n_x, n_z)
-    cached = _OFFSETS_CACHE.get(hull, {}).get(key)
-    if cached is not None:
-        return cached
     wl = hull.check_waterline()
     ah = analysis_hull(hull)
     tri, _ = surface_triangles(ah)
@@ -631,14 +635,7 @@ def centreplane_offsets(hull: Hull, n_x: int = DEFAULT_N_X, n_z: int = DEFAULT_N
         yp[i, ok] = hi[ok]
         ys[i, ok] = lo[ok]
     half = np.maximum(0.5 * (yp - ys), 0.0)
-    out = CentreplaneOffsets(x, zrel, half, 0.5 * (yp + ys), wl)
-    _OFFSETS_CACHE.setdefault(hull, {})[key] = out
-    return out
-
-
-_OFFSETS_CACHE: weakref.WeakKeyDictionary[Hull, dict[tuple[int, int], CentreplaneOffsets]] = (
-    weakref.WeakKeyDictionary()
-)
+    return CentreplaneOffsets(x, zrel, half, 0.5 * (yp + ys), wl)
 
 
 # ----------------------------------------------------------------- friction
@@ -757,18 +754,6 @@ def _check_finite(value: float, name: str, lo: float | None = None, strict: bool
     return v
 
 
-_HYDROSTATICS_CACHE: weakref.WeakKeyDictionary[Hull, Any] = weakref.WeakKeyDictionary()
-
-
-def _hydrostatics(hull: Hull) -> Any:
-    """hydrostatics(hull) at the design waterline, cached per (immutable) hull object."""
-    hs = _HYDROSTATICS_CACHE.get(hull)
-    if hs is None:
-        hs = hydrostatics(hull)
-        _HYDROSTATICS_CACHE[hull] = hs
-    return hs
-
-
 def _transom(ah: Hull, x_aft: float, wl: float, length: float) -> tuple[float, float]:
     """(area, centroid depth) of the wetted transom: the section at the aft end of the wetted length."""
     sec = cut_sections(ah, np.array([x_aft]), wl)[0]
@@ -841,7 +826,7 @@ def resistance(
     k = _check_finite(form_factor, "--form-factor", -1.0, strict=True)
     ca = _check_finite(correlation_allowance, "--ca")
     stagger = _check_finite(stagger, "--stagger")
-    hs = _hydrostatics(hull)
+    hs = hydrostatics(hull)
     length = hs.length_wl
     if not length > 0:
         raise HullInputError(f"hull '{hull.name}': zero-length waterline")
@@ -1002,7 +987,7 @@ def wave_spectrum(
     fn = _check_finite(fn, "--fn", 0.0, strict=True)
     off = centreplane_offsets(hull, n_x, n_z)
     length = float(off.x[-1] - off.x[0])
-    length = _hydrostatics(hull).length_wl or length
+    length = hydrostatics(hull).length_wl or length
     separation = None
     if s_over_l is not None:
         s_over_l = _check_finite(s_over_l, "--s-over-l", 0.0, strict=True)

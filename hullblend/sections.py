@@ -40,7 +40,15 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .errors import HullInputError
-from .geometry import Hull, Section, clip_triangles_below, cut_sections, read_only, surface_triangles
+from .geometry import (
+    Hull,
+    Section,
+    cached_per_hull,
+    clip_triangles_below,
+    cut_sections,
+    read_only,
+    surface_triangles,
+)
 
 __all__ = ["StripSections", "strip_sections", "sections_from_contours", "discretise_contour"]
 
@@ -341,6 +349,7 @@ def wetted_extent(hull: Hull, waterline_z: float | None = None) -> tuple[float, 
     return float(x.min()), float(x.max())
 
 
+@cached_per_hull
 def strip_sections(
     hull: Hull,
     n_sections: int = 20,

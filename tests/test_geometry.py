@@ -9,7 +9,7 @@ import pytest
 from hulls import box, wigley
 
 from hullblend.errors import HullInputError
-from hullblend.geometry import Hull, cut_section, cut_sections, read_hull, refine, write_hull
+from hullblend.geometry import Hull, cached_per_hull, cut_section, cut_sections, read_hull, refine, write_hull
 
 
 def test_hull_is_immutable_and_transformations_return_new_hulls() -> None:
@@ -107,3 +107,27 @@ def test_truncated_and_nonfinite_files(tmp_path) -> None:
     pts[3, 4, 1] = np.nan
     with pytest.raises(HullInputError, match="station 3"):
         Hull(pts, 0.139, None, None)
+
+
+def test_cached_per_hull_memoises_per_hull_object_and_arguments():
+    """The per-hull cache: one call per (hull object, arguments with defaults applied); another hull
+    object with the same surface, other arguments and unhashable arguments are computed anew."""
+    calls = []
+
+    @cached_per_hull
+    def product(hull, n=3, extra=None):
+        calls.append((id(hull), n))
+        return object()
+
+    h = wigley()
+    first = product(h)
+    assert product(h) is first and product(h, 3) is first and product(h, n=3) is first
+    assert len(calls) == 1
+    assert product(h, 4) is not first and len(calls) == 2
+    other = h.with_points(h.points)
+    assert product(other) is not first and len(calls) == 3
+    product(h, extra=[1])  # unhashable: not cached, still computed
+    product(h, extra=[1])
+    assert len(calls) == 5
+    with pytest.raises(TypeError):  # a bad call fails as the function would
+        product(h, 1, 2, 3)
