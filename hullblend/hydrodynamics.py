@@ -1101,6 +1101,15 @@ def _solve_fast(lay: _Layout, nu: np.ndarray, groups: list, mirror: bool, rhs_so
         half_parts = [buffers(half.nb, n_half) for _ in range(2)]
         flat_p, same_p = np.ascontiguousarray(own.flat[: nbs * N]), np.ascontiguousarray(own.same[: nbs * N])
     no_twin = np.zeros((0, 0, 0), complex)
+    # closed-form parts per symmetry group, for all sections (sliced per block below)
+    closed_form = {}
+    for eps, _ in groups:
+        factors = (1.0, float(eps)) if mirror else (1.0,)
+        closed_form[eps] = (
+            sum(f * lay.rank_phi[k][:, :nbs] for k, f in enumerate(factors)).reshape(S, nbs * N),
+            sum(f * lay.rank_dn[k] for k, f in enumerate(factors)).reshape(S, N * N),
+            (lay.field_nz[:, :, None] * sum(f * lay.rank_img[k] for k, f in enumerate(factors))).reshape(S, N * N),
+        )
 
     def expand(b: int, tp: np.ndarray, td: np.ndarray) -> None:
         (ap, ad), (bp, bd) = half_parts
@@ -1127,7 +1136,6 @@ def _solve_fast(lay: _Layout, nu: np.ndarray, groups: list, mirror: bool, rhs_so
             twin_d[:b] = 0.0
             _green.accumulate_pf(lay.entries[1], nu, tab, 1.0, nbs, N, twin_p[:b], twin_d[:b], (lo, hi))
         for eps, idx in groups:
-            factors = (1.0, float(eps)) if mirror else (1.0,)
             tp, td = out_p[:b], out_d[:b]
             if separate:
                 np.multiply(twin_p[:b], eps, out=tp)
@@ -1143,10 +1151,7 @@ def _solve_fast(lay: _Layout, nu: np.ndarray, groups: list, mirror: bool, rhs_so
                     _green.accumulate_pf(own, nu, tab, 1.0, nbs, N, tp, td, (lo, hi))
                 if mirror:
                     _green.accumulate_pf(lay.entries[1], nu, tab, float(eps), nbs, N, tp, td, (lo, hi))
-            rank_phi = sum(f * lay.rank_phi[k][sl, :nbs] for k, f in enumerate(factors)).reshape(b, nbs * N)
-            rank_dn = sum(f * lay.rank_dn[k][sl] for k, f in enumerate(factors)).reshape(b, N * N)
-            fnz_img = (lay.field_nz[sl, :, None] * sum(f * lay.rank_img[k][sl] for k, f in enumerate(factors))
-                       ).reshape(b, N * N)
+            rank_phi, rank_dn, fnz_img = (part[sl] for part in closed_form[eps])
             rhs = np.zeros((b, N, idx.size))
             rhs[:, :nbs, :] = rhs_solve[sl][:, :, idx]
             pot, farv, est, singular = _green.solve(

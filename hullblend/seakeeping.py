@@ -246,9 +246,12 @@ def _segment_exponential(p0: np.ndarray, p1: np.ndarray, k: np.ndarray, ky: np.n
     p0, p1: (..., n_pan, 2) segment ends (y, z); k, ky: broadcastable (..., 1) wave numbers.
     Returns (..., n_pan) complex: ``L (e^{E1} - e^{E0}) / (E1 - E0)`` (its limit ``L e^{E}`` when E1 = E0).
     """
-    e0 = k * p0[..., 1] - 1j * ky * (p0[..., 0] + y_shift)
-    e1 = k * p1[..., 1] - 1j * ky * (p1[..., 0] + y_shift)
     length = np.hypot(p1[..., 0] - p0[..., 0], p1[..., 1] - p0[..., 1])
+    if not np.any(ky):  # head and following seas: a real exponent (the same formulas, half the work)
+        e0, e1 = k * p0[..., 1], k * p1[..., 1]
+    else:
+        e0 = k * p0[..., 1] - 1j * ky * (p0[..., 0] + y_shift)
+        e1 = k * p1[..., 1] - 1j * ky * (p1[..., 0] + y_shift)
     x0, x1 = np.exp(e0), np.exp(e1)
     d = e1 - e0
     small = np.abs(d) < 1e-5
@@ -256,7 +259,7 @@ def _segment_exponential(p0: np.ndarray, p1: np.ndarray, k: np.ndarray, ky: np.n
     near = 0.5 * (x0 + x1) * (1.0 - d * d / 12.0)
     with np.errstate(invalid="ignore", divide="ignore"):
         far = (x1 - x0) / np.where(small, 1.0, d)
-    return length * np.where(small, near, far)
+    return (length * np.where(small, near, far)).astype(complex, copy=False)
 
 
 def _panel_ends(midpoints: np.ndarray, normals: np.ndarray, lengths: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
