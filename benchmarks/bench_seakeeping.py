@@ -130,7 +130,7 @@ def main() -> None:
     t_solver = min(solver_time)
     length = hydrostatics(hull).length_wl
     w = fnd * math.sqrt(9.81 / length)
-    _, _, t_hs = timed(lambda: hydrostatics(new_hull(), n_sections=3), a.repeat)
+    _, _, t_hs = timed(lambda: hydrostatics(new_hull(), n_sections=0), a.repeat)
     _, _, t_sec = timed(lambda: strip_sections(new_hull(), a.sections, a.segments), a.repeat)
     print(f"  breakdown (2d, CPU): section solver {t_solver * 1e3:.1f} ms; the rest {(cpu2d - t_solver) * 1e3:.1f} ms "
           f"(of which hydrostatics {t_hs * 1e3:.1f} ms, sections {t_sec * 1e3:.1f} ms)")

@@ -620,7 +620,7 @@ def seakeeping(
     if fnd.size == 0 or not np.all(np.isfinite(fnd)) or np.any(fnd <= 0):
         raise HullInputError("--freq-nd: every frequency omega0 sqrt(L/g) must be a finite number > 0")
 
-    hs = hydrostatics(hull, rho=rho, n_sections=3)
+    hs = hydrostatics(hull, rho=rho, n_sections=0)
     length = hs.length_wl
     if not length > 0:
         raise HullInputError(f"hull '{hull.name}': zero waterline length")
