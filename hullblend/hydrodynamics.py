@@ -89,8 +89,14 @@ default "auto" uses it when numba is installed). On the compiled path the
 quadrature entries and Rankine influences are built in numba too, and the
 matrices are assembled, solved (LAPACK zgesv per section-frequency) and turned
 into potentials and far-field amplitudes in one compiled pass per section
-(:func:`hullblend._green.solve`), threads over sections. benchmarks/bench_sections.py
-and benchmarks/bench_seakeeping.py print the timings.
+(:func:`hullblend._green.solve`), threads over sections. Sections go through the
+kernel and the solver in blocks of one per thread (:data:`SECTION_BLOCK`), whose work
+arrays are reused (measured: allocating them for all sections at once and faulting the
+fresh pages in cost more than the kernel itself); the propagating factor
+e^{nu X} e^{i nu Y} of every entry is the product of two factors tabulated per field
+point and per source point; a twin of symmetric sections takes its own-hull part from
+the port half. benchmarks/bench_sections.py and benchmarks/bench_seakeeping.py print
+the timings.
 """
 
 from __future__ import annotations
