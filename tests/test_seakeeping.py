@@ -574,15 +574,24 @@ def test_npl4b_catamaran_vs_southampton_measurements():
 
 # ============================================================ convergence
 @pytest.mark.slow
-def test_convergence_20x20_within_two_percent_of_fine_mesh():
+@pytest.mark.parametrize("parent, fn, s_over_l, interaction", [
+    ("wigley", 0.3, None, "none"),
+    ("wigley", 0.3, 0.3, "none"),
+    ("wigley", 0.3, 0.3, "2d"),
+    ("npl-4b", 0.53, 0.2, "2d"),
+])
+def test_convergence_20x20_within_two_percent_of_fine_mesh(parent, fn, s_over_l, interaction):
     """Doctors (1996, seed 004): 20 sections x 20 girth points converge to 1-2 %. Peak heave/pitch RAOs and
-    accelerations of the wigley parent at Fn 0.3 with 20 x 20 within 2 % of 40 x 40 (measured <= 0.5 %)."""
+    accelerations with 20 x 20 within 2 % of 40 x 40, monohull and catamaran, S0 and S2 (measured: wigley
+    monohull <= 0.5 %, wigley catamaran S/L 0.3 S0 <= 0.52 %, S2 <= 0.26 %, npl-4b S/L 0.2 Fn 0.53 S2
+    <= 0.13 %)."""
     from hullblend.parents import load_parent
     from hullblend.seakeeping import seakeeping
 
-    hull = load_parent("wigley")
-    coarse = seakeeping(hull, 0.3, n_sections=20, n_segments=20)
-    fine = seakeeping(hull, 0.3, n_sections=40, n_segments=40)
+    hull = load_parent(parent)
+    kw = dict(s_over_l=s_over_l, interaction=interaction)
+    coarse = seakeeping(hull, fn, n_sections=20, n_segments=20, **kw)
+    fine = seakeeping(hull, fn, n_sections=40, n_segments=40, **kw)
     for key in ("heave_rao", "pitch_rao", "heave_acc_nd", "pitch_acc_nd"):
         assert getattr(coarse, key).max() == pytest.approx(getattr(fine, key).max(), rel=0.02), key
 
