@@ -583,8 +583,8 @@ def test_npl4b_catamaran_vs_southampton_measurements():
 def test_convergence_20x20_within_two_percent_of_fine_mesh(parent, fn, s_over_l, interaction):
     """Doctors (1996, seed 004): 20 sections x 20 girth points converge to 1-2 %. Peak heave/pitch RAOs and
     accelerations with 20 x 20 within 2 % of 40 x 40, monohull and catamaran, S0 and S2 (measured: wigley
-    monohull <= 0.5 %, wigley catamaran S/L 0.3 S0 <= 0.52 %, S2 <= 0.26 %, npl-4b S/L 0.2 Fn 0.53 S2
-    <= 0.13 %)."""
+    monohull and its S0 catamaran, the same peaks, <= 0.52 %; S/L 0.3 S2 <= 0.26 %; npl-4b S/L 0.2 Fn 0.53
+    S2 <= 0.13 %)."""
     from hullblend.parents import load_parent
     from hullblend.seakeeping import seakeeping
 
