@@ -208,7 +208,7 @@ def _agreement(h, s_over_l: float) -> float:
 
 def test_transom_parent_thin_ship_and_panel_agree():
     """Chine-transom parent (transom, chines, raked stem) at S/L 0.2 and 0.4: within 10 % of the max shift
-    (measured 2-5 %, with the panel model's dry-transom wake prism matching thin-ship's open stern)."""
+    (measured 1.7 % and 0.6 %, with the panel model's dry-transom wake prism matching thin-ship's open stern)."""
     from hullblend.parents import load_parent
 
     h = load_parent("chine-transom")
@@ -218,13 +218,13 @@ def test_transom_parent_thin_ship_and_panel_agree():
 
 @pytest.mark.slow
 def test_every_parent_thin_ship_and_panel_agree():
-    """Every slender parent (B/L < 0.12) at S/L 0.2, 0.3, 0.4: the two models within 10 % of the max shift."""
+    """Every parent at S/L 0.2, 0.3, 0.4: the two models within 10 % of the max shift (measured, third-order
+    sheet: wigley (B/L 0.14) 7.8 / 3.4 / 2.2 %, npl-4b 2.4 / 1.6 / 1.5 %, series64 3.5 / 1.6 / 1.5 %,
+    chine-transom 1.7 / 0.9 / 0.6 %, bulb-wide and bulb-deep 1.4 / 0.8 / 0.6 %)."""
     from hullblend.parents import load_parent, parent_names
 
     for name in parent_names():
         h = load_parent(name)
-        if hydrostatics(h).beam_wl / hydrostatics(h).length_wl > 0.12:
-            continue
         for s in (0.2, 0.3, 0.4):
             assert _agreement(h, s) < 0.10, (name, s)
 
