@@ -52,7 +52,8 @@ def main() -> None:
     sep = args.s_over_l * length
     print(f"hull '{hull.name}': wetted length {length:.4g} m, S/L {args.s_over_l}, {args.freqs} frequencies")
     omega = np.linspace(0.5, 4.0, args.freqs) * np.sqrt(9.81 / length)
-    secs, w, c = timed(lambda: strip_sections(hull, args.sections, args.segments), args.repeat)
+    secs, w, c = timed(lambda: strip_sections(hull.with_points(hull.points), args.sections, args.segments),
+                       args.repeat)  # a new hull object: strip sections are cached per hull
     print(f"strip_sections: {args.sections} sections x {args.segments} segments/side: "
           f"{w * 1e3:.1f} ms wall, {c * 1e3:.1f} ms CPU")
     nsf = args.sections * args.freqs
