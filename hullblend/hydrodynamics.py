@@ -62,12 +62,14 @@ evaluated once for the pair (i, j) and reused for (j, i) (X = z_i + z_j and |Y|
 are symmetric). The log-singular part 2 nu ln r1 of dR/dz is integrated in
 closed form with the Rankine part. Measured against the uniform
 4-point rule: < 3e-4 of the largest coefficient (Wigley sections, 36
-frequencies); Wigley catamaran of benchmarks/bench_seakeeping.py (S/L 0.3, Fn 0.3,
-36 encounter frequencies, nu up to 31 /m): heave added mass and damping within
-7.2e-4 of each section's largest value, S0 and S2 (a switch at nu L = 0.2 gave
-5e-4 typical and 10-20 % at the twin-gap resonance spike; 0.1 against 0.05 moves the
-heave and pitch RAOs of that catamaran and of npl-4b at S/L 0.2, Fn 0.53, S0 and S2, by at
-most 0.14 % of their peaks at any frequency); ``far_gauss=n_gauss`` restores the uniform rule.
+frequencies); sections of the Wigley catamaran of benchmarks/bench_seakeeping.py (S/L 0.3,
+36 frequencies omega 1-17.4 rad/s, nu up to 31 /m, lid): heave added mass and damping
+within 2e-4 of each section's largest value alone (S0), and for the twin (S2) 2e-6
+typical, 8e-3 at worst, at a twin-gap resonance spike (with the switch at nu L 0.05:
+4.7e-5 and 2.2e-3; at 0.2 earlier measured 10-20 % at the spike). 0.1 against 0.05 moves
+the heave and pitch RAOs of that catamaran and of npl-4b at S/L 0.2, Fn 0.53, S0 and S2,
+by at most 0.14 % of their peaks at any frequency; ``far_gauss=n_gauss`` restores the
+uniform rule.
 
 Symmetry: a symmetric single section (monohull, or scheme S0) is solved on its
 port half with the mirror image folded in like the twin (heave symmetric, sway
