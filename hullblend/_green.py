@@ -285,28 +285,20 @@ def accumulate_pf(ent: Any, nu: np.ndarray, tab: Any, factor: float, nb: int, N:
 
 
 @numba.njit(cache=True, parallel=True)
-def expand_mirrored(a: np.ndarray, b: np.ndarray, flat: np.ndarray, same: np.ndarray, twin: np.ndarray, eps: float,
-                    out: np.ndarray) -> None:
-    """Full-contour wave parts of symmetric sections from their port half, plus ``eps`` times a twin part.
+def expand_mirrored(a: np.ndarray, b: np.ndarray, flat: np.ndarray, same: np.ndarray, out: np.ndarray) -> None:
+    """Full-contour wave parts of symmetric sections from their port half.
 
-    out[s, p, f] = (a if same[p] else b)[s, flat[p], f] + eps twin[s, p, f] (complex; ``a``
-    the half's own and ``b`` its mirror's influences, see ``hydrodynamics._MirroredHalf``;
-    ``twin`` of shape (0, 0, 0) for none), in parallel over sections.
+    out[s, p, f] = (a if same[p] else b)[s, flat[p], f] (complex; ``a`` the half's own and ``b``
+    its mirror's influences, see ``hydrodynamics._MirroredHalf``), in parallel over sections.
     """
     n_s, n_p, n_f = out.shape
-    with_twin = twin.shape[0] > 0
     for s_ in numba.prange(n_s):
         for p in range(n_p):
             q = flat[p]
             src = a[s_, q] if same[p] else b[s_, q]
             row = out[s_, p]
-            if with_twin:
-                tw = twin[s_, p]
-                for f in range(n_f):
-                    row[f] = src[f] + eps * tw[f]
-            else:
-                for f in range(n_f):
-                    row[f] = src[f]
+            for f in range(n_f):
+                row[f] = src[f]
 
 
 _FAST_FINITE = {"nsz", "arcp", "contract", "reassoc"}  # fastmath without nnan/ninf: isfinite must keep working

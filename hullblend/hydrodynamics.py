@@ -1108,7 +1108,6 @@ def _solve_fast(lay: _Layout, nu: np.ndarray, groups: list, mirror: bool, rhs_so
         n_half = half.nb + half.nl
         half_parts = [buffers(half.nb, n_half) for _ in range(2)]
         flat_p, same_p = np.ascontiguousarray(own.flat[: nbs * N]), np.ascontiguousarray(own.same[: nbs * N])
-    no_twin = np.zeros((0, 0, 0), complex)
     # closed-form parts per symmetry group, for all sections (sliced per block below)
     closed_form = {}
     for eps, _ in groups:
@@ -1121,8 +1120,8 @@ def _solve_fast(lay: _Layout, nu: np.ndarray, groups: list, mirror: bool, rhs_so
 
     def expand(b: int, tp: np.ndarray, td: np.ndarray) -> None:
         (ap, ad), (bp, bd) = half_parts
-        _green.expand_mirrored(ap[:b], bp[:b], flat_p, same_p, no_twin, 0.0, tp)
-        _green.expand_mirrored(ad[:b], bd[:b], own.flat, own.same, no_twin, 0.0, td)
+        _green.expand_mirrored(ap[:b], bp[:b], flat_p, same_p, tp)
+        _green.expand_mirrored(ad[:b], bd[:b], own.flat, own.same, td)
 
     for lo in range(0, S, block):
         hi = min(S, lo + block)
