@@ -480,6 +480,8 @@ def refine(hull: Hull, girth: int = 2, longitudinal: int = 2) -> Hull:
 #: Minimum grid the analyses work on: coarser hulls are refined by :func:`analysis_hull`.
 ANALYSIS_MIN_STATIONS = 57
 ANALYSIS_MIN_GIRTH = 49
+
+
 def cached_per_hull(func: Callable[..., _T]) -> Callable[..., _T]:
     """Memoise ``func(hull, ...)`` per (immutable) hull object and hashable arguments.
 
@@ -508,7 +510,6 @@ def cached_per_hull(func: Callable[..., _T]) -> Callable[..., _T]:
             hit = per_hull[key] = func(hull, *args, **kwargs)
         return hit
 
-    wrapper.cache_clear = cache.clear  # type: ignore[attr-defined]
     return wrapper
 
 
