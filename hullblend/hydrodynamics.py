@@ -937,39 +937,28 @@ def section_coefficients(
     sym = np.array([MODES[m] for m in modes])
     # a symmetric single section: solve on the port half with its mirror image (heave symmetric,
     # sway and roll about y = 0 antisymmetric), as the twin's mirror with zero offset
-    half = (
-        symmetry and not use_twin and not is_closed and nb % 2 == 0 and nl % 2 == 0
-        and ("roll" not in modes or sep == 0.0)
+    symmetric = (
+        not is_closed and nb % 2 == 0 and nl % 2 == 0
         and np.allclose(y[:, ::-1], -y, atol=1e-12 * scale, rtol=0)
         and np.allclose(z[:, ::-1], z, atol=1e-12 * scale, rtol=0)
     )
+    half = symmetry and symmetric and not use_twin and ("roll" not in modes or sep == 0.0)
+    # a twin of symmetric demihull sections (compiled path): the own-hull part from the port half
+    twin_half = symmetry and symmetric and use_twin and method == "fast"
     mirror = use_twin or half
     nh = nb // 2
-    # a twin of symmetric demihull sections (compiled path): the own-hull part from the port half
-    twin_half = (
-        symmetry and use_twin and method == "fast" and not is_closed and nb % 2 == 0 and nl % 2 == 0
-        and np.allclose(y[:, ::-1], -y, atol=1e-12 * scale, rtol=0)
-        and np.allclose(z[:, ::-1], z, atol=1e-12 * scale, rtol=0)
-    )
-    if twin_half:
-        lay_half = _build_layout(
-            y[:, nh:], z[:, nh:], use_lid, nl // 2, 0.0, int(n_gauss), int(far_gauss), float(near), float(nu.max()),
-            nu_min=float(nu.min()), compiled=True,
+
+    def layout(y_: np.ndarray, z_: np.ndarray, n_lid_: int, shift: float | None, own_half=None) -> _Layout:
+        return _build_layout(
+            y_, z_, use_lid, n_lid_, shift, int(n_gauss), int(far_gauss), float(near), float(nu.max()),
+            nu_min=float(nu.min()), compiled=method == "fast", own_half=own_half,
         )
-        lay = _build_layout(
-            y, z, use_lid, nl, sep, int(n_gauss), int(far_gauss), float(near), float(nu.max()),
-            nu_min=float(nu.min()), compiled=True, own_half=lay_half,
-        )
-    elif half:
-        lay = _build_layout(
-            y[:, nh:], z[:, nh:], use_lid, nl // 2, 0.0, int(n_gauss), int(far_gauss), float(near), float(nu.max()),
-            nu_min=float(nu.min()), compiled=method == "fast",
-        )
+
+    lay_half = layout(y[:, nh:], z[:, nh:], nl // 2, 0.0) if half or twin_half else None
+    if half:
+        lay = lay_half
     else:
-        lay = _build_layout(
-            y, z, use_lid, nl, sep if use_twin else None, int(n_gauss), int(far_gauss), float(near), float(nu.max()),
-            nu_min=float(nu.min()), compiled=method == "fast",
-        )
+        lay = layout(y, z, nl, sep if use_twin else None, own_half=lay_half)
     nbs = lay.nb  # body panels solved for
     M = lay.nb + lay.nl
     groups = [(+1, np.flatnonzero(sym > 0)), (-1, np.flatnonzero(sym < 0))] if mirror else [(0, np.arange(nm))]
