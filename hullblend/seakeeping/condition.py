@@ -8,9 +8,12 @@ floor and the strip integrals a signed stand-in of it, so that values stay
 finite. Negative encounter frequencies are handled by the symmetry of real
 signals: sectional coefficients of |omega_e|, complex potentials conjugated.
 
-The rigid body: mass ``m = rho V`` (two demihulls for a catamaran) and pitch
-inertia ``m (kyy L)^2`` about the centre of gravity G (x_G default the LCB, z_G
-default the VCB).
+The rigid body: mass ``m = rho V`` (two demihulls for a catamaran), pitch
+inertia ``m (kyy L)^2``, roll inertia ``m (kxx B)^2`` (B the overall waterline
+beam: the demihull's beam plus the spacing for a catamaran; or an absolute
+radius of gyration) and yaw inertia ``m (kzz L)^2`` about the centre of gravity
+G (x_G default the LCB, z_G default the VCB, G on the centreline); the principal
+axes are those of the vessel (no products of inertia).
 """
 
 from __future__ import annotations
@@ -107,6 +110,9 @@ class RigidBody:
     kg : height of G above the keel, m.
     mass : kg (whole vessel).
     inertia : pitch moment of inertia about G, kg m^2.
+    roll_inertia, yaw_inertia : roll and yaw moments of inertia about G, kg m^2.
+    kxx_m : roll radius of gyration, m.
+    beam_overall : overall waterline beam B of the vessel, m.
     """
 
     lcg: float
@@ -114,10 +120,15 @@ class RigidBody:
     kg: float
     mass: float
     inertia: float
+    roll_inertia: float = 0.0
+    yaw_inertia: float = 0.0
+    kxx_m: float = 0.0
+    beam_overall: float = 0.0
 
 
 def rigid_body(
-    hull: Hull, hs: Hydrostatics, n_hulls: int, kyy: float, lcg: float | None, kg: float | None, rho: float
+    hull: Hull, hs: Hydrostatics, n_hulls: int, kyy: float, lcg: float | None, kg: float | None, rho: float,
+    *, separation: float | None = None, kxx: float = 0.4, kxx_m: float | None = None, kzz: float | None = None,
 ) -> RigidBody:
     """The vessel's mass properties (module docstring).
 
@@ -135,6 +146,14 @@ def rigid_body(
         x of G (m; default the LCB) and its height above the keel (m; default at the VCB).
     rho : float
         Water density, kg/m^3.
+    separation : float, optional
+        Demihull centre spacing, m (catamaran: the overall beam is ``separation + beam_wl``).
+    kxx : float
+        Roll radius of gyration over the overall waterline beam.
+    kxx_m : float, optional
+        Roll radius of gyration, m (overrides ``kxx``).
+    kzz : float, optional
+        Yaw radius of gyration over L (default ``kyy``).
 
     Returns
     -------
@@ -143,7 +162,11 @@ def rigid_body(
     lcg_x = hs.lcb if lcg is None else float(lcg)
     zg = hs.vcb if kg is None else hull.keel_z + float(kg)
     mass = n_hulls * rho * hs.volume
-    return RigidBody(lcg=lcg_x, zg=zg, kg=zg - hull.keel_z, mass=mass, inertia=mass * (kyy * hs.length_wl) ** 2)
+    beam = hs.beam_wl + (0.0 if separation is None else float(separation))
+    rxx = float(kxx) * beam if kxx_m is None else float(kxx_m)
+    rzz = (kyy if kzz is None else float(kzz)) * hs.length_wl
+    return RigidBody(lcg=lcg_x, zg=zg, kg=zg - hull.keel_z, mass=mass, inertia=mass * (kyy * hs.length_wl) ** 2,
+                     roll_inertia=mass * rxx**2, yaw_inertia=mass * rzz**2, kxx_m=rxx, beam_overall=beam)
 
 
 @dataclass(frozen=True, eq=False)

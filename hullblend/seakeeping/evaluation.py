@@ -25,13 +25,14 @@ van 't Veer & Siregar 1995 and Southampton SSR 93 find over-predicted at speed).
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import math
 from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..conventions import GRAVITY, RHO_SEA_WATER
+from ..conventions import GRAVITY, RHO_SEA_WATER, TOL
 from ..errors import HullInputError, check_number
 from ..geometry import Hull, check_separation
 from ..hydrostatics import hydrostatics
@@ -40,6 +41,7 @@ from ..sections import strip_sections
 from .condition import EncounterFrequencies, Vessel, encounter_frequencies, rigid_body
 from .heave_pitch import HeavePitchMotions, heave_pitch_motions, heave_sections
 from .response import MotionResponse
+from .sway_roll_yaw import LATERAL_MODES, LateralMotions, lateral_motions, lateral_sections
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..hydrodynamics import SectionHydrodynamics
@@ -79,8 +81,14 @@ def seakeeping(
     supplemental_damping: float | None = None,
     rho: float = RHO_SEA_WATER,
     g: float = GRAVITY,
+    kxx: float = 0.4,
+    kxx_m: float | None = None,
+    kzz: float | None = None,
+    lateral: bool | None = None,
+    roll_damping: float | None = None,
+    allow_negative_gm: bool = False,
 ) -> MotionResponse:
-    """Heave and pitch RAOs of a monohull or catamaran by STF strip theory with forward speed.
+    """Heave, pitch, and sway, roll and yaw RAOs of a monohull or catamaran by STF strip theory with forward speed.
 
     Parameters
     ----------
@@ -113,6 +121,20 @@ def seakeeping(
         Fraction of critical damping added to heave and pitch (Pien & Lee's supplemental damping).
     rho, g : float
         Water density (kg/m^3) and gravity (m/s^2).
+    kxx : float
+        Roll radius of gyration over the overall waterline beam (the demihull's beam plus the spacing for a
+        catamaran).
+    kxx_m : float, optional
+        Roll radius of gyration, m (overrides ``kxx``).
+    kzz : float, optional
+        Yaw radius of gyration over L (default ``kyy``).
+    lateral : bool, optional
+        Solve sway, roll and yaw (:mod:`.sway_roll_yaw`); default: when the heading has a lateral
+        component (not head or following seas, where the lateral motions vanish).
+    roll_damping : float, optional
+        Roll damping added to the potential B44, as a fraction of critical (any hull).
+    allow_negative_gm : bool
+        Accept a KG that makes GM_T <= 0 (the roll is then flagged at every frequency) instead of refusing it.
 
     Returns
     -------
@@ -121,26 +143,38 @@ def seakeeping(
     Raises
     ------
     HullInputError
-        Fn < 0, a non-positive frequency, overlapping demihulls, a hull with no wetted section, bad options
-        (the message names the parameter).
+        Fn < 0, a non-positive frequency, overlapping demihulls, a hull with no wetted section, a heading
+        outside [0, 360), kxx <= 0, GM_T <= 0 with lateral motions, bad options (the message names the
+        parameter).
     """
     _check_options(fn, interaction, kyy, heading_deg, supplemental_damping, s_over_l)
+    _check_lateral_options(kxx, kxx_m, kzz, roll_damping)
     fnd = _checked_frequencies(freq_nd)
-    vessel = _vessel(hull, s_over_l, kyy, lcg, kg, n_sections, n_segments, rho)
+    vessel = _vessel(hull, s_over_l, kyy, lcg, kg, n_sections, n_segments, rho, kxx=kxx, kxx_m=kxx_m, kzz=kzz)
     length = vessel.hydrostatics.length_wl
     freq = encounter_frequencies(fnd, length, fn * math.sqrt(g * length), heading_deg, g)
-    hyd = _section_hydrodynamics(vessel, freq, interaction, lid, rho, g)
+    if lateral is None:
+        lateral = abs(math.sin(math.radians(heading_deg))) >= TOL.seakeeping.head_seas_sine
+    hyd = _section_hydrodynamics(vessel, freq, interaction, lid, rho, g, lateral=bool(lateral))
     motions = heave_pitch_motions(
         vessel, heave_sections(hyd, freq, vessel.n_hulls), freq, transom_terms=transom_terms,
         damping_fraction=supplemental_damping, rho=rho, g=g,
     )
+    lateral_result = None
+    if lateral:
+        lateral_result = lateral_motions(
+            vessel, lateral_sections(hyd, vessel, freq, rho=rho, g=g), freq, transom_terms=transom_terms,
+            roll_damping_fraction=roll_damping, rho=rho, g=g,
+        )
+        lateral_result = _check_gm(lateral_result, vessel, allow_negative_gm)
     settings = {
         "n_sections": n_sections, "n_segments": n_segments, "lid": bool(lid), "transom_terms": bool(transom_terms),
-        "supplemental_damping": supplemental_damping, "rho": rho, "g": g, **_METHOD,
+        "supplemental_damping": supplemental_damping, "roll_damping": roll_damping, "lateral": bool(lateral),
+        "rho": rho, "g": g, **_METHOD,
     }
     used, jumps = schemes_used(hyd, vessel)
     return _response(vessel, freq, motions, fn=fn, s_over_l=s_over_l, interaction=interaction, kyy=kyy,
-                     g=g, settings=settings, used=used, jumps=jumps)
+                     g=g, settings=settings, used=used, jumps=jumps, lateral=lateral_result)
 
 
 def _check_options(
@@ -155,10 +189,37 @@ def _check_options(
                              parameter="interaction")
     check_number(kyy, "kyy", minimum=0.0, strict=True)
     check_number(heading_deg, "heading_deg")
+    if not 0.0 <= heading_deg < 360.0:
+        raise HullInputError(f"heading_deg {heading_deg!r}: the heading must lie in [0, 360) deg",
+                             parameter="heading_deg")
     if supplemental_damping is not None:
         check_number(supplemental_damping, "supplemental_damping", minimum=0.0)
     if s_over_l is not None:
         check_number(s_over_l, "s_over_l", minimum=0.0, strict=True)
+
+
+def _check_lateral_options(kxx: float, kxx_m: float | None, kzz: float | None, roll_damping: float | None) -> None:
+    """The lateral modes' options, each error naming its parameter."""
+    check_number(kxx, "kxx", minimum=0.0, strict=True)
+    if kxx_m is not None:
+        check_number(kxx_m, "kxx_m", minimum=0.0, strict=True)
+    if kzz is not None:
+        check_number(kzz, "kzz", minimum=0.0, strict=True)
+    if roll_damping is not None:
+        check_number(roll_damping, "roll_damping", minimum=0.0)
+
+
+def _check_gm(lateral: LateralMotions, vessel: Vessel, allow_negative: bool) -> LateralMotions:
+    """GM_T > 0 for the lateral motions, else an error naming the KG (or, when allowed, every roll flagged)."""
+    if lateral.gm_t > 0:
+        return lateral
+    if not allow_negative:
+        raise HullInputError(
+            f"kg {vessel.body.kg:.4g} m: GM_T is {lateral.gm_t:.4g} m (<= 0), the vessel is unstable in roll; "
+            "lower the KG or allow a negative GM", parameter="kg")
+    log.warning("hull '%s': GM_T %.4g m <= 0, the roll is flagged at every frequency", vessel.hull.name,
+                lateral.gm_t)
+    return dataclasses.replace(lateral, flagged=np.ones_like(lateral.flagged))
 
 
 def _checked_frequencies(freq_nd: np.ndarray | None) -> np.ndarray:
@@ -172,7 +233,7 @@ def _checked_frequencies(freq_nd: np.ndarray | None) -> np.ndarray:
 
 def _vessel(
     hull: Hull, s_over_l: float | None, kyy: float, lcg: float | None, kg: float | None, n_sections: int,
-    n_segments: int, rho: float,
+    n_segments: int, rho: float, *, kxx: float = 0.4, kxx_m: float | None = None, kzz: float | None = None,
 ) -> Vessel:
     """Hydrostatics, strip sections and the demihull spacing (checked for overlap), and the mass properties."""
     hs = hydrostatics(hull, rho=rho, n_sections=0)
@@ -183,12 +244,14 @@ def _vessel(
     if s_over_l is not None:
         inner = -float(np.min(sections.y_nodes[~sections.empty]))
         separation = check_separation(s_over_l * hs.length_wl, inner, where="at the waterline sections")
-    body = rigid_body(hull, hs, 1 if separation is None else 2, kyy, lcg, kg, rho)
+    body = rigid_body(hull, hs, 1 if separation is None else 2, kyy, lcg, kg, rho, separation=separation,
+                      kxx=kxx, kxx_m=kxx_m, kzz=kzz)
     return Vessel(hull=hull, hydrostatics=hs, sections=sections, separation=separation, body=body)
 
 
 def _section_hydrodynamics(
-    vessel: Vessel, freq: EncounterFrequencies, interaction: str, lid: bool, rho: float, g: float
+    vessel: Vessel, freq: EncounterFrequencies, interaction: str, lid: bool, rho: float, g: float, *,
+    lateral: bool = False,
 ) -> SectionHydrodynamics:
     """The sections' heave coefficients at |omega_e| (floored), once per evaluation, with the interaction scheme.
 
@@ -202,7 +265,8 @@ def _section_hydrodynamics(
     if scheme == "auto":
         weights = choose_schemes(freq.omega_solve, freq.speed, vessel.separation, vessel.sections, g=g)
     return section_hydrodynamics(
-        vessel.sections, freq.omega_solve, modes=("heave",), separation=vessel.separation,
+        vessel.sections, freq.omega_solve, modes=("heave", *LATERAL_MODES) if lateral else ("heave",),
+        separation=vessel.separation,
         interaction=scheme, lid=lid, speed=freq.speed, weights=weights, rho=rho, g=g,
     )
 
@@ -238,10 +302,13 @@ def schemes_used(hyd: SectionHydrodynamics, vessel: Vessel) -> tuple[tuple[str, 
 def _response(
     vessel: Vessel, freq: EncounterFrequencies, motions: HeavePitchMotions, *, fn: float, s_over_l: float | None,
     interaction: str, kyy: float, g: float, settings: dict, used: tuple[str, ...], jumps: np.ndarray,
+    lateral: LateralMotions | None = None,
 ) -> MotionResponse:
     """The MotionResponse of the evaluation: RAOs, phases, accelerations, coefficients, flags, particulars."""
     hs, body = vessel.hydrostatics, vessel.body
     flagged = motions.flagged | freq.near_zero | jumps
+    lateral_flagged = np.zeros_like(flagged) if lateral is None else lateral.flagged | freq.near_zero
+    flagged = flagged | lateral_flagged
     if np.any(jumps):
         log.info("hull '%s': a step of the sectional heave coefficients at a scheme boundary or a two-way gap "
                  "resonance at %d frequencies (interaction_flagged)", vessel.hull.name, int(jumps.sum()))
@@ -249,15 +316,23 @@ def _response(
         log.info("hull '%s': %d of %d frequencies flagged", vessel.hull.name, int(flagged.sum()), flagged.size)
     eta3, eta5 = motions.eta[:, 0], motions.eta[:, 1]
     length, k, we2 = hs.length_wl, freq.k, freq.omega_e**2
+    coefficients = dict(motions.coefficients)
+    lateral_fields = {}
+    if lateral is not None:
+        coefficients.update(lateral.coefficients)
+        lateral_fields = dict(sway_complex=lateral.eta[:, 0], roll_complex=lateral.eta[:, 1],
+                              yaw_complex=lateral.eta[:, 2], gm_t=lateral.gm_t)
     return MotionResponse(
         omega=freq.omega0, omega_e=freq.omega_e, freq_nd=freq.freq_nd,
         heave_rao=np.abs(eta3), pitch_rao=np.abs(eta5) / k,
         heave_phase_deg=np.degrees(np.angle(eta3)), pitch_phase_deg=np.degrees(np.angle(eta5)),
         heave_acc_nd=we2 * np.abs(eta3) * length / g, pitch_acc_nd=we2 * np.abs(eta5) * length / (g * k),
-        heave_complex=eta3, pitch_complex=eta5, coefficients=motions.coefficients, flagged=flagged,
+        heave_complex=eta3, pitch_complex=eta5, coefficients=coefficients, flagged=flagged,
         length=length, speed=freq.speed, fn=float(fn), heading_deg=float(freq.heading_deg), s_over_l=s_over_l,
         separation=vessel.separation, interaction=interaction if vessel.separation is not None else "none",
         lcg=body.lcg, kg=body.kg, zg=body.zg, kyy=float(kyy), mass=body.mass, inertia=body.inertia,
         draft=hs.draft, x_aft=hs.x_aft, x_fwd=hs.x_fwd, settings=settings, interaction_used=used,
-        interaction_flagged=jumps,
+        interaction_flagged=jumps, lateral=lateral is not None, lateral_flagged=lateral_flagged,
+        kxx_m=body.kxx_m, roll_inertia=body.roll_inertia, yaw_inertia=body.yaw_inertia,
+        waterline_z=hs.waterline_z, **lateral_fields,
     )

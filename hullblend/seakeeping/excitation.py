@@ -32,6 +32,8 @@ __all__ = [
     "sectional_excitation",
     "outward_normals",
     "heave_pitch_force",
+    "mode_excitation",
+    "exciting_force",
 ]
 
 
@@ -259,3 +261,123 @@ def heave_pitch_force(
         np.sum((1j * omega_e[None, :] * xi[:, None] + speed) * h3 * dxc, axis=0) + speed * xi_a * h3_a
     )
     return np.stack([f3, f5], axis=1)
+
+
+def _mode_normals(mid: np.ndarray, nrm: np.ndarray, modes: tuple[str, ...], y_shift: float) -> np.ndarray:
+    """Generalised normals (n_sec, n_pan, n_sm) of the section modes at the panel midpoints.
+
+    Sway n2, heave n3, roll about the configuration's (0, 0) (the twin's centreline at the waterline)
+    ``(y + y_shift) n3 - z n2`` (the solver's own, :func:`hullblend.hydrodynamics.layout.mode_normals`).
+    """
+    y, z, n2, n3 = mid[..., 0] + y_shift, mid[..., 1], nrm[..., 0], nrm[..., 1]
+    cols = {"sway": n2, "heave": n3, "roll": y * n3 - z * n2}
+    return np.stack([cols[m] for m in modes], axis=-1)
+
+
+def mode_excitation(
+    potential: np.ndarray, midpoints: np.ndarray, normals: np.ndarray, lengths: np.ndarray, omega0: np.ndarray,
+    k: np.ndarray, heading_deg: float, rho: float, g: float, modes: tuple[str, ...],
+    separation: float | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Sectional Froude-Krylov force and STF/Haskind diffraction term of any section modes, whole vessel.
+
+    For a section mode s of generalised normal N_s (sway n2, heave n3, roll ``y n3 - z n2`` about the
+    configuration's centreline at the waterline) and radiation potential psi_s:
+    ``f_FK,s = -rho g sum_sigma eps_s^sigma int_C e^{kz} e^{-ik Y_sigma sin beta} N_s dl`` and
+    ``h_s = i omega0 sum_sigma eps_s^sigma int_C psi_s e^{kz} e^{-ik Y_sigma sin beta} (n3 - i sigma sin beta n2) dl``
+    (Salvesen, Tuck & Faltinsen 1970; Haskind's relation for the diffraction part), summed over
+    the port (demi)hull (sigma = +1, Y = S/2 + y) and, for a catamaran, its mirror (sigma = -1,
+    eps_s = +1 heave, -1 sway and roll: the mirror's normal and potential of an antisymmetric
+    motion change sign). The exponential is integrated exactly along each panel and the roll
+    arm taken at the panel's midpoint (second order in the panel length). The factor
+    e^{-ik xi cos beta} is not included. With ``modes=("heave",)`` this is :func:`sectional_excitation`.
+
+    Parameters
+    ----------
+    potential : (n_sec, n_freq, n_sm, n_pan) complex
+        Radiation potentials of the section modes on the panels, per unit velocity.
+    midpoints, normals : (n_sec, n_pan, 2)
+        Panel midpoints (y, z; z relative to the waterline) and unit normals out of the hull, m.
+    lengths : (n_sec, n_pan)
+        Panel lengths, m.
+    omega0, k : (n_freq,)
+        Wave frequency (rad/s) and number (rad/m).
+    heading_deg : float
+        Wave heading, deg.
+    rho, g : float
+        Water density (kg/m^3) and gravity (m/s^2).
+    modes : tuple of {"sway", "heave", "roll"}
+        The section modes, in the order of ``potential``'s third axis.
+    separation : float, optional
+        Centre spacing S of a catamaran, m.
+
+    Returns
+    -------
+    fk : (n_sec, n_freq, n_sm) complex, N/m^2 (sway), N m/m^2 (roll) per m of wave amplitude.
+    h : (n_sec, n_freq, n_sm) complex, m^2/s (sway, heave), m^3/s (roll).
+    """
+    from ..hydrodynamics import MODES
+
+    p0, p1 = _panel_ends(midpoints, normals, lengths)
+    p0, p1 = p0[:, None], p1[:, None]
+    nrm = np.asarray(normals, float)
+    n2, n3 = nrm[:, None, :, 0], nrm[:, None, :, 1]
+    kk = np.asarray(k, float)[None, :, None]
+    sb = math.sin(math.radians(heading_deg))
+    sb = 0.0 if abs(sb) < TOL.seakeeping.head_seas_sine else sb
+    shift = 0.0 if separation is None else 0.5 * separation
+    normal = _mode_normals(np.asarray(midpoints, float), nrm, modes, shift)[:, None]  # (ns, 1, np, nsm)
+    psi = np.asarray(potential)
+    ex_p = _segment_exponential(p0, p1, kk, kk * sb, shift)
+    fk = np.einsum("sfp,sfpm->sfm", ex_p, normal)
+    h = np.einsum("sfmp,sfp->sfm", psi, ex_p * (n3 - 1j * sb * n2))
+    if separation is not None:
+        eps = np.array([MODES[m] for m in modes], float)
+        ex_m = _segment_exponential(p0, p1, kk, -kk * sb, shift)
+        fk = fk + eps * np.einsum("sfp,sfpm->sfm", ex_m, normal)
+        h = h + eps * np.einsum("sfmp,sfp->sfm", psi, ex_m * (n3 + 1j * sb * n2))
+    return -rho * g * fk, 1j * np.asarray(omega0, float)[None, :, None] * h
+
+
+def exciting_force(
+    q0: np.ndarray, q1: np.ndarray, fk: np.ndarray, h: np.ndarray, xi: np.ndarray, dx: np.ndarray,
+    omega_e: np.ndarray, speed: float, rho: float, transom: tuple[float, np.ndarray] | None = None,
+) -> np.ndarray:
+    """The exciting force of any set of vessel modes: sectional terms integrated along the hull (STF).
+
+    ``F_j = int Q_j f_FK dx + rho [int P_j h dx - U Q_j,A h_A]`` with the levers ``Q = q0 + xi q1``
+    of :func:`hullblend.seakeeping.strip.radiation_matrix` and ``P = -i omega_e Q - U q1``
+    (the diffraction pressure's forward-speed operator integrated by parts, as for the radiation
+    force). For heave-pitch this is :func:`heave_pitch_force`.
+
+    Parameters
+    ----------
+    q0, q1 : (n_modes, n_sm)
+        Levers of the vessel modes on the section modes.
+    fk, h : (n_sec, n_freq, n_sm) complex
+        Sectional Froude-Krylov force and diffraction term, with their e^{-ik xi cos beta}.
+    xi, dx : (n_sec,)
+        Section positions relative to G and strip lengths, m.
+    omega_e : (n_freq,)
+        Encounter frequency, rad/s (nonzero).
+    speed : float
+        Forward speed U, m/s.
+    rho : float
+        Water density, kg/m^3.
+    transom : (xi_A, h_A), optional
+        The transom's position relative to G (m) and its h, shape (n_freq, n_sm).
+
+    Returns
+    -------
+    ndarray, complex, shape (n_freq, n_modes)
+    """
+    q0, q1 = np.asarray(q0, float), np.asarray(q1, float)
+    xi, dx = np.asarray(xi, float), np.asarray(dx, float)
+    w = np.asarray(omega_e, float)[None, :, None, None]
+    lever = q0[None, None] + xi[:, None, None, None] * q1[None, None]
+    p = -1j * w * lever - float(speed) * q1
+    force = np.einsum("s,sjm,sfm->fj", dx, lever[:, 0], fk) + rho * np.einsum("s,sfjm,sfm->fj", dx, p, h)
+    if transom is not None:
+        xa, ha = transom
+        force = force - rho * float(speed) * np.einsum("jm,fm->fj", q0 + float(xa) * q1, np.asarray(ha))
+    return force

@@ -1,9 +1,12 @@
-"""The result of a strip-theory evaluation: heave and pitch of a vessel in regular waves.
+"""The result of a strip-theory evaluation: heave, pitch, sway, roll and yaw of a vessel in regular waves.
 
 Phases are relative to the wave crest at the centre of gravity G, pitch positive
-bow down (``docs/conventions.md``): the vertical displacement at station x is
-``eta3 - (x - x_G) eta5``, and the incident wave there
-``zeta = A exp(i(omega_e t - k (x - x_G) cos beta))`` on the centreplane.
+bow down, roll positive port side up (starboard down), yaw positive bow to port
+(``docs/conventions.md``): a point (x, y, z) of the hull frame moves up by
+``eta3 + y eta4 - (x - x_G) eta5`` and sideways (to port) by
+``eta2 - (z - z_G) eta4 + (x - x_G) eta6`` (G on the centreline), and the incident
+wave at the centreplane is ``zeta = A exp(i(omega_e t - k (x - x_G) cos beta))``.
+Surge is not computed (strip theory has no surge force of its own).
 """
 
 from __future__ import annotations
@@ -47,6 +50,13 @@ class MotionResponse:
         ``auto``, "mixed" where no scheme has half the weight; :mod:`.evaluation`).
     interaction_flagged : bool per frequency, the scheme changes between neighbouring sections with a step in
         the sectional coefficients (also in ``flagged``).
+    lateral : whether sway, roll and yaw were solved (else their arrays are zero).
+    sway_complex, roll_complex, yaw_complex : complex eta2/A (m/m), eta4/A and eta6/A (rad/m), about G.
+    lateral_flagged : bool per frequency, the lateral system ill-conditioned or a section flagged (also in
+        ``flagged``).
+    gm_t : transverse metacentric height of the whole vessel, m (NaN without lateral motions).
+    kxx_m, roll_inertia, yaw_inertia : roll radius of gyration (m) and the roll and yaw inertias about G (kg m^2).
+    waterline_z : z of the design waterline in the hull frame, m.
     """
 
     omega: np.ndarray
@@ -81,15 +91,30 @@ class MotionResponse:
     settings: Mapping[str, Any] = field(default_factory=dict)
     interaction_used: tuple[str, ...] = ()
     interaction_flagged: np.ndarray | None = None
+    lateral: bool = False
+    sway_complex: np.ndarray | None = None
+    roll_complex: np.ndarray | None = None
+    yaw_complex: np.ndarray | None = None
+    lateral_flagged: np.ndarray | None = None
+    gm_t: float = float("nan")
+    kxx_m: float = float("nan")
+    roll_inertia: float = float("nan")
+    yaw_inertia: float = float("nan")
+    waterline_z: float = float("nan")
 
     def __post_init__(self) -> None:
         n = np.shape(self.omega)[0]
         object.__setattr__(self, "interaction_used", tuple(self.interaction_used) or (self.interaction,) * n)
-        if self.interaction_flagged is None:
-            object.__setattr__(self, "interaction_flagged", np.zeros(n, bool))
+        for name in ("interaction_flagged", "lateral_flagged"):
+            if getattr(self, name) is None:
+                object.__setattr__(self, name, np.zeros(n, bool))
+        for name in ("sway_complex", "roll_complex", "yaw_complex"):
+            if getattr(self, name) is None:
+                object.__setattr__(self, name, np.zeros(n, complex))
         for name in (
             "omega", "omega_e", "freq_nd", "heave_rao", "pitch_rao", "heave_phase_deg", "pitch_phase_deg",
             "heave_acc_nd", "pitch_acc_nd", "heave_complex", "pitch_complex", "flagged", "interaction_flagged",
+            "sway_complex", "roll_complex", "yaw_complex", "lateral_flagged",
         ):
             object.__setattr__(self, name, read_only(getattr(self, name)))
         object.__setattr__(self, "coefficients", MappingProxyType({k: read_only(v) for k, v in self.coefficients.items()}))
@@ -99,6 +124,55 @@ class MotionResponse:
     def wave_number(self) -> np.ndarray:
         """k = omega^2/g, rad/m."""
         return self.omega**2 / float(self.settings.get("g", GRAVITY))
+
+    @property
+    def sway_rao(self) -> np.ndarray:
+        """|eta2|/A, m/m."""
+        return np.abs(self.sway_complex)
+
+    @property
+    def roll_rao(self) -> np.ndarray:
+        """|eta4|/(k A), roll over the wave slope."""
+        return np.abs(self.roll_complex) / self.wave_number
+
+    @property
+    def yaw_rao(self) -> np.ndarray:
+        """|eta6|/(k A), yaw over the wave slope."""
+        return np.abs(self.yaw_complex) / self.wave_number
+
+    def phase_deg(self, mode: str) -> np.ndarray:
+        """Phase of a mode ("heave", "pitch", "sway", "roll", "yaw"), deg, relative to the wave crest at G."""
+        return np.degrees(np.angle(np.asarray(getattr(self, f"{mode}_complex"))))
+
+    def point_motion(self, x: float, y: float = 0.0, z: float | None = None) -> dict[str, np.ndarray]:
+        """Vertical and lateral displacement, velocity and acceleration at a point (x, y, z) of the hull frame.
+
+        ``s_z = eta3 + y eta4 - (x - x_G) eta5`` (up) and ``s_y = eta2 - (z - z_G) eta4 + (x - x_G) eta6``
+        (to port), complex per unit wave amplitude; velocity ``i omega_e s``, acceleration
+        ``-omega_e^2 s`` (rigid-body kinematics, small angles; y from the vessel's centreline,
+        z default the waterline).
+
+        Parameters
+        ----------
+        x, y, z : float
+            The point, m (hull frame: x forward, y to port from the centreline, z up).
+
+        Returns
+        -------
+        dict
+            ``vertical``, ``lateral`` (m/m), ``vertical_velocity``, ``lateral_velocity`` (m/s per m),
+            ``vertical_acceleration``, ``lateral_acceleration`` (m/s^2 per m), each complex (n_freq,).
+        """
+        zz = self.waterline_z if z is None else float(z)
+        xi = float(x) - self.lcg
+        vertical = self.heave_complex + float(y) * self.roll_complex - xi * self.pitch_complex
+        lateral = self.sway_complex - (zz - self.zg) * self.roll_complex + xi * self.yaw_complex
+        iw, w2 = 1j * self.omega_e, self.omega_e**2
+        return {
+            "vertical": vertical, "lateral": lateral, "vertical_velocity": iw * vertical,
+            "lateral_velocity": iw * lateral, "vertical_acceleration": -w2 * vertical,
+            "lateral_acceleration": -w2 * lateral,
+        }
 
     def to_dict(self) -> dict[str, Any]:
         """The contract's JSON keys of ``hullblend seakeeping --json`` (plus particulars)."""
@@ -123,6 +197,16 @@ class MotionResponse:
             "interaction": self.interaction,
             "interaction_used": list(self.interaction_used),
             "interaction_flagged": self.interaction_flagged.tolist(),
+            "sway_rao": self.sway_rao.tolist(),
+            "roll_rao": self.roll_rao.tolist(),
+            "yaw_rao": self.yaw_rao.tolist(),
+            "sway_phase_deg": self.phase_deg("sway").tolist(),
+            "roll_phase_deg": self.phase_deg("roll").tolist(),
+            "yaw_phase_deg": self.phase_deg("yaw").tolist(),
+            "lateral": self.lateral,
+            "lateral_flagged": self.lateral_flagged.tolist(),
+            "gm_t": None if not math.isfinite(self.gm_t) else self.gm_t,
+            "kxx_m": None if not math.isfinite(self.kxx_m) else self.kxx_m,
             "lcg": self.lcg,
             "kg": self.kg,
             "kyy": self.kyy,

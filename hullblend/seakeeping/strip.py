@@ -36,10 +36,13 @@ from ..errors import HullInputError
 from ..geometry import Hull, cut_section
 from ..sections import StripSections
 
-__all__ = ["COEFF_KEYS", "strip_coefficients", "transom_section"]
+__all__ = ["COEFF_KEYS", "LATERAL_KEYS", "strip_coefficients", "radiation_matrix", "coefficient_table", "lateral_levers",
+           "transom_section"]
 
 #: The heave-pitch added-mass and damping coefficients, in the order A33 B33 A35 B35 A53 B53 A55 B55.
 COEFF_KEYS = ("A33", "B33", "A35", "B35", "A53", "B53", "A55", "B55")
+#: The sway-roll-yaw added-mass and damping coefficients about G, rows and columns in the order 2, 4, 6.
+LATERAL_KEYS = tuple(f"{c}{i}{j}" for i in (2, 4, 6) for j in (2, 4, 6) for c in "AB")
 
 
 def strip_coefficients(
@@ -136,3 +139,108 @@ def transom_section(
         a_transom = 0.0
     ratio = a_transom / a_strip if a_strip > 0 else 0.0
     return sections.x_aft, tuple(ratio * np.asarray(v)[idx] for v in sectional)
+
+
+def lateral_levers() -> tuple[np.ndarray, np.ndarray]:
+    """The levers ``Q(xi) = q0 + xi q1`` of the sway-roll-yaw modes (2, 4, 6) on the section modes (sway, roll).
+
+    Sway eta2 and roll eta4 move every section alike; yaw eta6 (bow to port) moves the section at xi
+    sideways by ``xi eta6``: the lateral displacement of a section is ``eta2 + xi eta6`` and its roll
+    ``eta4`` (Salvesen, Tuck & Faltinsen 1970, sway-roll-yaw coefficients).
+
+    Returns
+    -------
+    q0, q1 : ndarray, shape (3, 2)
+    """
+    q0 = np.array([[1.0, 0.0], [0.0, 1.0], [0.0, 0.0]])
+    q1 = np.array([[0.0, 0.0], [0.0, 0.0], [1.0, 0.0]])
+    return q0, q1
+
+
+def radiation_matrix(
+    q0: np.ndarray,
+    q1: np.ndarray,
+    xi: np.ndarray,
+    dx: np.ndarray,
+    complex_added_mass: np.ndarray,
+    omega_e: np.ndarray,
+    speed: float,
+    transom: tuple[float, np.ndarray] | None = None,
+) -> np.ndarray:
+    """The radiation matrix T (F_rad = T eta) of any set of modes by STF strip theory with forward speed.
+
+    A vessel mode j moves section mode s by the lever ``Q_js(xi) = q0_js + xi q1_js`` (heave-pitch:
+    heave 1, pitch -xi on the section's heave; :func:`lateral_levers` for sway-roll-yaw). The
+    section's normal velocity relative to the water is ``V = (i omega_e - U d/dx) Q^T eta`` (the
+    U term is the steady stream seen by the rotated hull, STF's m_j term of the body condition),
+    the sectional force ``f = -(i omega_e - U d/dx)(m V)`` with ``m = a - i b / omega_e``, and the
+    vessel's force ``F_j = int Q_j f dx``. Integrating the x-derivative by parts (the forward end
+    carries no section) gives, with ``P = -i omega_e Q - U q1`` and ``D = i omega_e Q - U q1``,
+
+        T = sum_strips dx P m D^T  -  U Q_A m_A D_A^T
+
+    (subscript A: the transom, STF's end terms). For heave-pitch this is the table of
+    :func:`strip_coefficients`; for sway-roll-yaw it gives STF's A22 = int a22,
+    A26 = int xi a22 + (U / w^2) B22^0, A62 = int xi a22 - (U / w^2) B22^0,
+    A66 = int xi^2 a22 + (U^2 / w^2) A22^0 and their roll and damping counterparts.
+
+    Parameters
+    ----------
+    q0, q1 : array_like, shape (n_modes, n_sm)
+        Levers of the vessel modes on the section modes.
+    xi, dx : array_like, shape (n_sec,)
+        Section positions relative to G and strip lengths, m.
+    complex_added_mass : array_like, shape (n_sec, n_freq, n_sm, n_sm)
+        ``a - i b / omega_e`` of every section (whole vessel), SI per unit length.
+    omega_e : array_like, shape (n_freq,)
+        Encounter frequency, rad/s (nonzero; may be negative).
+    speed : float
+        Forward speed U, m/s.
+    transom : (xi_A, m_A), optional
+        The transom's position relative to G (m) and its complex added mass, shape (n_freq, n_sm, n_sm).
+
+    Returns
+    -------
+    ndarray, complex, shape (n_freq, n_modes, n_modes)
+    """
+    q0, q1 = np.asarray(q0, float), np.asarray(q1, float)
+    xi, dx = np.asarray(xi, float), np.asarray(dx, float)
+    w = np.asarray(omega_e, float)[None, :, None, None]
+    u = float(speed)
+    lever = q0[None, None] + xi[:, None, None, None] * q1[None, None]  # (n_sec, 1, n_modes, n_sm)
+    p = -1j * w * lever - u * q1
+    d = 1j * w * lever - u * q1
+    m = np.asarray(complex_added_mass, complex)
+    t = np.einsum("s,sfjk,sfkl,sfil->fji", dx, p, m, d)
+    if transom is not None:
+        xa, ma = transom
+        la = q0 + float(xa) * q1
+        da = 1j * w[0] * la[None] - u * q1[None]  # (n_freq, n_modes, n_sm)
+        t = t - u * np.einsum("jk,fkl,fil->fji", la, np.asarray(ma, complex), da)
+    return t
+
+
+def coefficient_table(t: np.ndarray, omega_e: np.ndarray, names: tuple[int, ...]) -> dict[str, np.ndarray]:
+    """``A_ij = Re T_ij / w^2`` and ``B_ij = -Im T_ij / w`` of a radiation matrix, keyed ``"A24"``, ``"B66"``, ...
+
+    Parameters
+    ----------
+    t : ndarray, complex, shape (n_freq, n, n)
+        Radiation matrix (:func:`radiation_matrix`).
+    omega_e : ndarray, shape (n_freq,)
+        Encounter frequency, rad/s.
+    names : tuple of int, length n
+        The modes' numbers, e.g. (2, 4, 6).
+
+    Returns
+    -------
+    dict of ndarray, shape (n_freq,)
+    """
+    w = np.asarray(omega_e, float)[:, None, None]
+    added, damp = t.real / w**2, -t.imag / w
+    out = {}
+    for a, i in enumerate(names):
+        for b, j in enumerate(names):
+            out[f"A{i}{j}"] = added[:, a, b]
+            out[f"B{i}{j}"] = damp[:, a, b]
+    return out
