@@ -1,4 +1,4 @@
-"""The ``hullblend seakeeping`` command: strip-theory heave and pitch in regular waves (contract).
+"""The ``hullblend seakeeping`` command: strip-theory heave, pitch, sway, roll and yaw in regular waves (contract).
 
 ``--interaction auto|none|2d|one-way`` (contract: ``auto`` the default for a
 catamaran; a monohull has no twin: ``none``); the JSON gives ``interaction_used``
@@ -9,7 +9,13 @@ the hull frame, height above the keel), ``--no-lid``, ``--transom-terms``,
 ``--sea Hs,Tp[,spectrum[,gamma]]`` (irregular-sea statistics; spectrum
 bretschneider|ittc|jonswap|pierson-moskowitz), ``--positions X1,X2,..``
 (stations for the statistics), ``--clearance C`` (cross-deck height for water
-contacts) and ``--threshold-velocity W`` (slamming, default Ochi's).
+contacts) and ``--threshold-velocity W`` (slamming, default Ochi's). Oblique seas:
+``--kxx K`` (roll radius of gyration over the overall beam, or ``2.1m`` absolute),
+``--kzz K`` (yaw, over L), ``--roll-damping FRACTION`` (added roll damping,
+fraction of critical), ``--allow-negative-gm``, ``--lateral``/``--no-lateral``
+(default: solved when the heading is not head or following seas) and
+``--point X,Y,Z`` (repeatable: motions and accelerations at a point of the hull
+frame, e.g. a seat at the deck edge).
 """
 
 from __future__ import annotations
@@ -38,8 +44,8 @@ from ._common import (
 def register(sub: argparse._SubParsersAction, common: argparse.ArgumentParser) -> None:
     """Add the ``seakeeping`` sub-command."""
     p = sub.add_parser(
-        "seakeeping", parents=[common], help="strip-theory heave and pitch RAOs in regular waves",
-        description="Strip-theory (Salvesen-Tuck-Faltinsen) heave and pitch of a monohull or catamaran.",
+        "seakeeping", parents=[common], help="strip-theory heave, pitch, sway, roll and yaw RAOs in regular waves",
+        description="Strip-theory (Salvesen-Tuck-Faltinsen) motions of a monohull or catamaran in regular waves.",
     )
     p.add_argument("hull", metavar="HULL", help="hull file or parent name (a demihull with --s-over-l)")
     p.add_argument("--fn", type=float, required=True, help="Froude number U/sqrt(gL) (>= 0)")
@@ -49,6 +55,20 @@ def register(sub: argparse._SubParsersAction, common: argparse.ArgumentParser) -
     p.add_argument("--freq-nd", default="0.5:4:36", metavar="A:B:N",
                    help="wave frequencies omega0 sqrt(L/g) (default 0.5:4:36)")
     p.add_argument("--kyy", type=positive_float("--kyy"), default=0.25, help="pitch radius of gyration / L (0.25)")
+    p.add_argument("--kxx", default="0.4", metavar="K|Km",
+                   help="roll radius of gyration over the overall waterline beam (0.4), or absolute with 'm' (2.1m)")
+    p.add_argument("--kzz", type=positive_float("--kzz"), default=None,
+                   help="yaw radius of gyration / L (default --kyy)")
+    p.add_argument("--roll-damping", type=float, default=None, metavar="FRACTION",
+                   help="roll damping added to the potential damping, fraction of critical (any hull)")
+    p.add_argument("--allow-negative-gm", action="store_true",
+                   help="accept GM_T <= 0 (roll flagged) instead of refusing it")
+    lat = p.add_mutually_exclusive_group()
+    lat.add_argument("--lateral", dest="lateral", action="store_true", default=None,
+                     help="solve sway, roll and yaw at any heading (default: when the heading is oblique)")
+    lat.add_argument("--no-lateral", dest="lateral", action="store_false", help="heave and pitch only")
+    p.add_argument("--point", action="append", default=None, metavar="X,Y,Z",
+                   help="a point (hull frame, m; y from the centreline) for motions and accelerations; repeatable")
     p.add_argument("--lcg", type=bounded_float("--lcg", 1e5, " m"), default=None,
                    help="x of the centre of gravity, m (default the LCB)")
     p.add_argument("--kg", type=bounded_float("--kg", 1e5, " m"), default=None,
@@ -91,6 +111,45 @@ def _positions(text: str | None) -> list[float] | None:
     return vals
 
 
+def _kxx(text: str) -> tuple[float, float | None]:
+    """``--kxx``: (fraction of the overall beam, None) or (0.4, absolute radius in m) for a value ending in 'm'."""
+    t = str(text).strip()
+    absolute = t.endswith("m")
+    try:
+        value = float(t[:-1] if absolute else t)
+    except ValueError:
+        raise HullInputError(f"--kxx '{text}': expected a number (over the beam) or a length like 2.1m") from None
+    if not (math.isfinite(value) and value > 0):
+        raise HullInputError(f"--kxx '{text}': the roll radius of gyration must be > 0")
+    return (0.4, value) if absolute else (value, None)
+
+
+def _points(items: list[str] | None) -> list[tuple[float, float, float]]:
+    """``--point X,Y,Z`` values (hull frame, m)."""
+    out = []
+    for text in items or []:
+        try:
+            vals = tuple(float(v) for v in text.split(","))
+        except ValueError:
+            vals = ()
+        if len(vals) != 3 or not all(math.isfinite(v) and abs(v) < 1e5 for v in vals):
+            raise HullInputError(f"--point '{text}': expected three finite coordinates X,Y,Z in m")
+        out.append(vals)
+    return out
+
+
+def _point_motions(resp, points: list[tuple[float, float, float]]) -> list[dict]:
+    """Amplitudes per unit wave amplitude at each point: displacement (m/m) and acceleration (m/s^2 per m)."""
+    out = []
+    for x, y, z in points:
+        m = resp.point_motion(x, y, z)
+        out.append({"x": x, "y": y, "z": z,
+                    **{f"{k}_amplitude": np.abs(v).tolist() for k, v in m.items()},
+                    "vertical_phase_deg": np.degrees(np.angle(m["vertical"])).tolist(),
+                    "lateral_phase_deg": np.degrees(np.angle(m["lateral"])).tolist()})
+    return out
+
+
 def _run(args: argparse.Namespace) -> int:
     from ..seakeeping import seakeeping
     from ..seastate import parse_sea, sea_statistics
@@ -104,11 +163,14 @@ def _run(args: argparse.Namespace) -> int:
     if args.segments < 2:
         raise HullInputError(f"--segments {args.segments}: must be >= 2")
     interaction = args.interaction or ("auto" if args.s_over_l is not None else "none")
+    kxx, kxx_m = _kxx(args.kxx)
+    points = _points(args.point)
     resp = seakeeping(
         hull, args.fn, s_over_l=args.s_over_l, heading_deg=args.heading, freq_nd=freq, kyy=args.kyy,
         lcg=args.lcg, kg=args.kg, interaction=interaction, n_sections=args.sections,
         n_segments=args.segments, lid=not args.no_lid, transom_terms=args.transom_terms,
-        supplemental_damping=args.damping, rho=args.rho, g=args.g,
+        supplemental_damping=args.damping, rho=args.rho, g=args.g, kxx=kxx, kxx_m=kxx_m, kzz=args.kzz,
+        lateral=args.lateral, roll_damping=args.roll_damping, allow_negative_gm=args.allow_negative_gm,
     )
     stats = None
     if sea is not None:
@@ -120,11 +182,17 @@ def _run(args: argparse.Namespace) -> int:
         plot_response(resp, args.plot)
     if args.json:
         out = resp.to_dict()
+        if points:
+            out["points"] = _point_motions(resp, points)
         if stats is not None:
             out["sea"] = stats.to_dict()
         emit_json(out)
         return 0
     _print_table(resp)
+    if resp.lateral:
+        _print_lateral(resp)
+    for pt in _point_motions(resp, points):
+        _print_point(resp, pt)
     if stats is not None:
         _print_sea(stats)
     return 0
@@ -147,6 +215,25 @@ def _print_table(r) -> None:
         changes = [f"{r.freq_nd[i]:.3g}: {r.interaction_used[i - 1]} -> {r.interaction_used[i]}"
                    for i in range(1, r.freq_nd.size) if r.interaction_used[i] != r.interaction_used[i - 1]]
         print("  interaction scheme changes at w0*sqrt(L/g) " + "; ".join(changes))
+
+
+def _print_lateral(r) -> None:
+    print(f"lateral: GM_T {r.gm_t:.4g} m, kxx {r.kxx_m:.4g} m (roll about G; roll and yaw over the wave slope kA)")
+    print(f"{'w0*sqrt(L/g)':>12} {'sway':>8} {'ph2 deg':>8} {'roll':>8} {'ph4 deg':>8} {'yaw':>8} {'ph6 deg':>8}")
+    sway, roll, yaw = r.sway_rao, r.roll_rao, r.yaw_rao
+    ph2, ph4, ph6 = (r.phase_deg(m) for m in ("sway", "roll", "yaw"))
+    for i in range(r.freq_nd.size):
+        flag = "  *" if r.lateral_flagged[i] else ""
+        print(f"{r.freq_nd[i]:12.4g} {sway[i]:8.4g} {ph2[i]:8.1f} {roll[i]:8.4g} {ph4[i]:8.1f} {yaw[i]:8.4g} "
+              f"{ph6[i]:8.1f}{flag}")
+
+
+def _print_point(r, pt: dict) -> None:
+    print(f"point x {pt['x']:g} m, y {pt['y']:g} m, z {pt['z']:g} m: amplitudes per m of wave amplitude")
+    print(f"{'w0*sqrt(L/g)':>12} {'vert m/m':>9} {'lat m/m':>9} {'vert acc':>9} {'lat acc':>9}  (acc in m/s^2 per m)")
+    for i in range(r.freq_nd.size):
+        print(f"{r.freq_nd[i]:12.4g} {pt['vertical_amplitude'][i]:9.4g} {pt['lateral_amplitude'][i]:9.4g} "
+              f"{pt['vertical_acceleration_amplitude'][i]:9.4g} {pt['lateral_acceleration_amplitude'][i]:9.4g}")
 
 
 def _print_sea(s) -> None:
