@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 
 import numpy as np
 
@@ -39,6 +40,9 @@ from ._common import (
     positive_float,
     whole_number,
 )
+
+#: the most headings of one sweep (each costs the excitation and the equations of one evaluation)
+MAX_HEADINGS = 73
 
 
 def register(sub: argparse._SubParsersAction, common: argparse.ArgumentParser) -> None:
@@ -93,21 +97,28 @@ def register(sub: argparse._SubParsersAction, common: argparse.ArgumentParser) -
                    help="cross-deck clearance above the water, m (water contacts per hour)")
     p.add_argument("--threshold-velocity", type=positive_float("--threshold-velocity"), default=None,
                    help="slamming threshold velocity, m/s (default 0.093 sqrt(gL), Ochi)")
+    p.add_argument("--headings", default=None, metavar="B1,B2,..|A:B:N",
+                   help="a sweep over wave headings, deg (the section solutions shared): a table of peak values")
+    p.add_argument("--polar", type=output_path("--polar", plot=True), default=None, metavar="FILE.png",
+                   help="with --headings: a polar plot of the peak roll RAO (or, with --sea and --point, the RMS "
+                        "lateral acceleration at the first point) over the headings")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--plot", type=output_path("--plot", plot=True), default=None, metavar="FILE.png",
                    help="write the RAO and acceleration curves")
     p.set_defaults(func=_run)
 
 
-def _positions(text: str | None) -> list[float] | None:
+def _positions(text: str | None, flag: str = "--positions") -> list[float] | None:
     if text is None:
         return None
     try:
         vals = [float(v) for v in text.split(",") if v.strip()]
     except ValueError:
-        raise HullInputError(f"--positions '{text}': expected numbers separated by commas") from None
+        raise HullInputError(f"{flag} '{text}': expected numbers separated by commas") from None
     if not vals or not all(math.isfinite(v) for v in vals):
-        raise HullInputError(f"--positions '{text}': expected finite numbers separated by commas")
+        raise HullInputError(f"{flag} '{text}': expected finite numbers separated by commas")
+    if flag == "--headings" and len(vals) > MAX_HEADINGS:
+        raise HullInputError(f"{flag} '{text}': at most {MAX_HEADINGS} headings")
     return vals
 
 
@@ -152,7 +163,7 @@ def _point_motions(resp, points: list[tuple[float, float, float]]) -> list[dict]
 
 def _run(args: argparse.Namespace) -> int:
     from ..seakeeping import seakeeping
-    from ..seastate import parse_sea, sea_statistics
+    from ..seastate import lateral_statistics, parse_sea, sea_statistics
 
     hull = load_hull_arg(args.hull)
     freq = parse_range(args.freq_nd, "--freq-nd")
@@ -172,20 +183,32 @@ def _run(args: argparse.Namespace) -> int:
         supplemental_damping=args.damping, rho=args.rho, g=args.g, kxx=kxx, kxx_m=kxx_m, kzz=args.kzz,
         lateral=args.lateral, roll_damping=args.roll_damping, allow_negative_gm=args.allow_negative_gm,
     )
-    stats = None
+    stats = lateral = None
     if sea is not None:
         stats = sea_statistics(resp, sea, positions, clearance=args.clearance, hull=hull,
                                threshold_velocity=args.threshold_velocity)
+        if resp.lateral or points:
+            lateral = lateral_statistics(resp, sea, points)
+    sweep = _sweep(args, hull, freq, interaction, kxx, kxx_m, sea, points) if args.headings is not None else None
     if args.plot:
         from ..plotting.seakeeping import plot_response
 
         plot_response(resp, args.plot)
+        if resp.lateral:
+            from ..plotting.lateral import plot_lateral
+
+            stem, ext = os.path.splitext(args.plot)
+            plot_lateral(resp, f"{stem}-lateral{ext}")
     if args.json:
         out = resp.to_dict()
         if points:
             out["points"] = _point_motions(resp, points)
         if stats is not None:
             out["sea"] = stats.to_dict()
+            if lateral is not None:
+                out["sea"]["lateral"] = lateral.to_dict()
+        if sweep is not None:
+            out["headings"] = sweep
         emit_json(out)
         return 0
     _print_table(resp)
@@ -195,7 +218,70 @@ def _run(args: argparse.Namespace) -> int:
         _print_point(resp, pt)
     if stats is not None:
         _print_sea(stats)
+    if lateral is not None:
+        _print_lateral_sea(lateral)
+    if sweep is not None:
+        _print_sweep(sweep)
     return 0
+
+
+def _sweep(args: argparse.Namespace, hull, freq, interaction: str, kxx: float, kxx_m: float | None, sea,
+           points: list) -> list[dict]:
+    """``--headings``: the peak RAOs (and sea-state values at the first point) per heading; ``--polar``."""
+    from ..seakeeping import seakeeping_headings
+    from ..seastate import lateral_statistics
+
+    text = args.headings
+    headings = (list(parse_range(text, "--headings", MAX_HEADINGS)) if ":" in text
+                else _positions(text, "--headings"))
+    resps = seakeeping_headings(
+        hull, args.fn, headings, s_over_l=args.s_over_l, freq_nd=freq, kyy=args.kyy, lcg=args.lcg, kg=args.kg,
+        interaction=interaction, n_sections=args.sections, n_segments=args.segments, lid=not args.no_lid,
+        transom_terms=args.transom_terms, supplemental_damping=args.damping, rho=args.rho, g=args.g, kxx=kxx,
+        kxx_m=kxx_m, kzz=args.kzz, lateral=True, roll_damping=args.roll_damping,
+        allow_negative_gm=args.allow_negative_gm,
+    )
+    rows = []
+    for h, r in zip(headings, resps):
+        row = {"heading_deg": float(h), **{f"peak_{m}_rao": float(np.max(getattr(r, f"{m}_rao")))
+                                            for m in ("heave", "pitch", "sway", "roll", "yaw")},
+               "flagged": int(np.sum(r.flagged))}
+        if sea is not None and points:
+            p = lateral_statistics(r, sea, points[:1]).points[0]
+            row.update(rms_vertical_acceleration=p.rms_vertical_acceleration,
+                       rms_lateral_acceleration=p.rms_lateral_acceleration, msi_percent=p.msi_percent)
+        rows.append(row)
+    if args.polar:
+        from ..plotting.lateral import plot_polar
+
+        key, label = (("rms_lateral_acceleration", "RMS lateral acceleration at the point, m/s^2")
+                      if sea is not None and points else ("peak_roll_rao", r"peak roll $|\eta_4|/(kA)$"))
+        plot_polar([r["heading_deg"] for r in rows], [r[key] for r in rows], args.polar, label)
+    return rows
+
+
+def _print_sweep(rows: list[dict]) -> None:
+    print("headings: peak RAOs (heave |eta3|/A, pitch, roll, yaw over kA; sway |eta2|/A)")
+    extra = "rms_lateral_acceleration" in rows[0]
+    print(f"{'heading':>8} {'heave':>8} {'pitch':>8} {'sway':>8} {'roll':>8} {'yaw':>8} {'flagged':>7}"
+          + (f" {'rms az':>8} {'rms ay':>8} {'MSI %':>7}" if extra else ""))
+    for r in rows:
+        line = (f"{r['heading_deg']:8.4g} {r['peak_heave_rao']:8.4g} {r['peak_pitch_rao']:8.4g} "
+                f"{r['peak_sway_rao']:8.4g} {r['peak_roll_rao']:8.4g} {r['peak_yaw_rao']:8.4g} {r['flagged']:7d}")
+        if extra:
+            line += (f" {r['rms_vertical_acceleration']:8.4g} {r['rms_lateral_acceleration']:8.4g} "
+                     f"{r['msi_percent']:7.3g}")
+        print(line)
+    if extra:
+        print("  (rms az, ay: vertical and lateral acceleration at the first --point, m/s^2)")
+
+
+def _print_lateral_sea(s) -> None:
+    print(f"  sway RMS {s.sway_rms:.4g} m, roll RMS {s.roll_rms_deg:.4g} deg (significant "
+          f"{s.roll_significant_deg:.4g} deg), yaw RMS {s.yaw_rms_deg:.4g} deg")
+    for p in s.points:
+        print(f"  point ({p.x:g}, {p.y:g}, {p.z:g}) m: RMS vertical acc. {p.rms_vertical_acceleration:.4g} m/s^2, "
+              f"lateral {p.rms_lateral_acceleration:.4g} m/s^2, MSI {p.msi_percent:.3g} %")
 
 
 def _print_table(r) -> None:

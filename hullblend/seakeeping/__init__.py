@@ -33,7 +33,7 @@ response     :class:`MotionResponse`, the immutable result
 from __future__ import annotations
 
 from .equations import restoring_coefficients, solve_heave_pitch
-from .evaluation import INTERACTIONS, seakeeping
+from .evaluation import INTERACTIONS, seakeeping, seakeeping_headings
 from .excitation import diffraction_sectional, froude_krylov_sectional, sectional_excitation
 from .response import MotionResponse
 from .strip import strip_coefficients
@@ -41,6 +41,7 @@ from .strip import strip_coefficients
 __all__ = [
     "MotionResponse",
     "seakeeping",
+    "seakeeping_headings",
     "strip_coefficients",
     "restoring_coefficients",
     "solve_heave_pitch",

@@ -28,6 +28,7 @@ from __future__ import annotations
 import dataclasses
 import logging
 import math
+from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -46,7 +47,8 @@ from .sway_roll_yaw import LATERAL_MODES, LateralMotions, lateral_motions, later
 if TYPE_CHECKING:  # pragma: no cover
     from ..hydrodynamics import SectionHydrodynamics
 
-__all__ = ["INTERACTIONS", "SCHEME_JUMP", "seakeeping", "schemes_used"]
+__all__ = ["INTERACTIONS", "SCHEME_JUMP", "REUSE_GRID", "seakeeping", "seakeeping_headings", "hydrodynamics_at",
+           "schemes_used"]
 
 log = logging.getLogger("hullblend.seakeeping")
 
@@ -55,6 +57,9 @@ INTERACTIONS = ("none", "2d", "one-way", "auto")
 #: step of the blended sectional heave coefficient between neighbouring sections of different dominant
 #: schemes, as a fraction of its largest value along the hull, above which a frequency is scheme-flagged
 SCHEME_JUMP = 0.5
+#: a sweep over headings interpolates the section solutions when their encounter frequencies number more than
+#: this many times the frequency grid's (:func:`seakeeping_headings`), on a grid of that many
+REUSE_GRID = 2
 
 #: The method and conventions recorded in every response's settings.
 _METHOD = {
@@ -147,34 +152,146 @@ def seakeeping(
         outside [0, 360), kxx <= 0, GM_T <= 0 with lateral motions, bad options (the message names the
         parameter).
     """
-    _check_options(fn, interaction, kyy, heading_deg, supplemental_damping, s_over_l)
+    return seakeeping_headings(
+        hull, fn, (heading_deg,), s_over_l=s_over_l, freq_nd=freq_nd, kyy=kyy, lcg=lcg, kg=kg,
+        interaction=interaction, n_sections=n_sections, n_segments=n_segments, lid=lid, transom_terms=transom_terms,
+        supplemental_damping=supplemental_damping, rho=rho, g=g, kxx=kxx, kxx_m=kxx_m, kzz=kzz, lateral=lateral,
+        roll_damping=roll_damping, allow_negative_gm=allow_negative_gm, reuse="exact",
+    )[0]
+
+
+def seakeeping_headings(
+    hull: Hull,
+    fn: float,
+    headings_deg: Sequence[float],
+    *,
+    s_over_l: float | None = None,
+    freq_nd: np.ndarray | None = None,
+    kyy: float = 0.25,
+    lcg: float | None = None,
+    kg: float | None = None,
+    interaction: str = "2d",
+    n_sections: int = 20,
+    n_segments: int = 20,
+    lid: bool = True,
+    transom_terms: bool = False,
+    supplemental_damping: float | None = None,
+    rho: float = RHO_SEA_WATER,
+    g: float = GRAVITY,
+    kxx: float = 0.4,
+    kxx_m: float | None = None,
+    kzz: float | None = None,
+    lateral: bool | None = None,
+    roll_damping: float | None = None,
+    allow_negative_gm: bool = False,
+    reuse: str = "interpolate",
+) -> tuple[MotionResponse, ...]:
+    """The motions of one vessel at several headings, the section solutions shared between them.
+
+    What depends on the heading is the encounter frequency and the excitation; the vessel
+    (hydrostatics, sections, mass properties) is built once, and the section problems (the
+    radiation potentials, added mass and damping, which depend on the encounter frequency
+    only) are solved once on the union of the headings' encounter frequencies: exactly at
+    each (``reuse="exact"``; at zero speed every heading has the same ones), or, when that union
+    is larger than :data:`REUSE_GRID` times the frequency count, on a geometric grid of that
+    many frequencies over its range with the coefficients and potentials interpolated by cubic
+    splines in omega_e (``reuse="interpolate"``: what a sweep over headings at speed costs; the
+    error is measured in ``benchmarks/bench_lateral.py``). The Froude-Krylov and diffraction
+    forces, strip integrals and equations are evaluated per heading.
+
+    Parameters
+    ----------
+    hull, fn, s_over_l, freq_nd, kyy, lcg, kg, interaction, n_sections, n_segments, lid, transom_terms,
+    supplemental_damping, rho, g, kxx, kxx_m, kzz, lateral, roll_damping, allow_negative_gm
+        As :func:`seakeeping` (``lateral`` None: solved when any heading is oblique).
+    headings_deg : sequence of float
+        Wave headings, deg, each in [0, 360).
+    reuse : {"exact", "interpolate"}
+        How the section solutions are shared (above).
+
+    Returns
+    -------
+    tuple of MotionResponse, one per heading in the order given.
+    """
+    headings = [float(h) for h in headings_deg]
+    if not headings:
+        raise HullInputError("headings_deg: give at least one heading", parameter="heading_deg")
+    if reuse not in ("exact", "interpolate"):
+        raise HullInputError(f"reuse {reuse!r}: must be 'exact' or 'interpolate'", parameter="reuse")
+    for heading in headings:
+        _check_options(fn, interaction, kyy, heading, supplemental_damping, s_over_l)
     _check_lateral_options(kxx, kxx_m, kzz, roll_damping)
     fnd = _checked_frequencies(freq_nd)
     vessel = _vessel(hull, s_over_l, kyy, lcg, kg, n_sections, n_segments, rho, kxx=kxx, kxx_m=kxx_m, kzz=kzz)
     length = vessel.hydrostatics.length_wl
-    freq = encounter_frequencies(fnd, length, fn * math.sqrt(g * length), heading_deg, g)
+    freqs = [encounter_frequencies(fnd, length, fn * math.sqrt(g * length), h, g) for h in headings]
     if lateral is None:
-        lateral = abs(math.sin(math.radians(heading_deg))) >= TOL.seakeeping.head_seas_sine
-    hyd = _section_hydrodynamics(vessel, freq, interaction, lid, rho, g, lateral=bool(lateral))
-    motions = heave_pitch_motions(
-        vessel, heave_sections(hyd, freq, vessel.n_hulls), freq, transom_terms=transom_terms,
-        damping_fraction=supplemental_damping, rho=rho, g=g,
-    )
-    lateral_result = None
-    if lateral:
-        lateral_result = lateral_motions(
-            vessel, lateral_sections(hyd, vessel, freq, rho=rho, g=g), freq, transom_terms=transom_terms,
-            roll_damping_fraction=roll_damping, rho=rho, g=g,
-        )
-        lateral_result = _check_gm(lateral_result, vessel, allow_negative_gm)
+        lateral = any(abs(math.sin(math.radians(h))) >= TOL.seakeeping.head_seas_sine for h in headings)
+    grid = np.unique(np.round(np.concatenate([f.omega_solve for f in freqs]), 12))
+    interpolate = reuse == "interpolate" and grid.size > REUSE_GRID * fnd.size
+    if interpolate:
+        grid = np.geomspace(grid[0], grid[-1], REUSE_GRID * fnd.size)
+    hyd_all = _section_hydrodynamics(vessel, grid, freqs[0].speed, interaction, lid, rho, g, lateral=bool(lateral))
     settings = {
         "n_sections": n_sections, "n_segments": n_segments, "lid": bool(lid), "transom_terms": bool(transom_terms),
         "supplemental_damping": supplemental_damping, "roll_damping": roll_damping, "lateral": bool(lateral),
-        "rho": rho, "g": g, **_METHOD,
+        "section_reuse": "interpolated" if interpolate else "exact", "rho": rho, "g": g, **_METHOD,
     }
-    used, jumps = schemes_used(hyd, vessel)
-    return _response(vessel, freq, motions, fn=fn, s_over_l=s_over_l, interaction=interaction, kyy=kyy,
-                     g=g, settings=settings, used=used, jumps=jumps, lateral=lateral_result)
+    out = []
+    for freq in freqs:
+        hyd = hydrodynamics_at(hyd_all, freq.omega_solve, interpolate)
+        motions = heave_pitch_motions(
+            vessel, heave_sections(hyd, freq, vessel.n_hulls), freq, transom_terms=transom_terms,
+            damping_fraction=supplemental_damping, rho=rho, g=g,
+        )
+        lateral_result = None
+        if lateral:
+            lateral_result = _check_gm(lateral_motions(
+                vessel, lateral_sections(hyd, vessel, freq, rho=rho, g=g), freq, transom_terms=transom_terms,
+                roll_damping_fraction=roll_damping, rho=rho, g=g,
+            ), vessel, allow_negative_gm)
+        used, jumps = schemes_used(hyd, vessel)
+        out.append(_response(vessel, freq, motions, fn=fn, s_over_l=s_over_l, interaction=interaction, kyy=kyy,
+                             g=g, settings=settings, used=used, jumps=jumps, lateral=lateral_result))
+    return tuple(out)
+
+
+def hydrodynamics_at(hyd: SectionHydrodynamics, omega: np.ndarray, interpolate: bool) -> SectionHydrodynamics:
+    """The section solutions at the frequencies ``omega``: picked from ``hyd``'s, or spline-interpolated between them.
+
+    Parameters
+    ----------
+    hyd : SectionHydrodynamics
+        Solutions on a sorted grid of frequencies (the same for every section).
+    omega : ndarray, shape (n_freq,)
+        The frequencies wanted, rad/s (each on the grid to 1e-12 unless ``interpolate``).
+    interpolate : bool
+        Cubic-spline interpolation in omega of the added mass, damping, potentials, far-field amplitudes and
+        scheme weights (flags: those of either neighbour).
+
+    Returns
+    -------
+    SectionHydrodynamics
+    """
+    grid = np.asarray(hyd.omega)[0]
+    target = np.asarray(omega, float)
+    if not interpolate:
+        idx = np.searchsorted(grid, np.round(target, 12))
+        pick = lambda a, axis=1: None if a is None else np.take(a, idx, axis=axis)  # noqa: E731
+        return dataclasses.replace(
+            hyd, omega=pick(hyd.omega), added_mass=pick(hyd.added_mass), damping=pick(hyd.damping),
+            potential=pick(hyd.potential), far_field=pick(hyd.far_field), flagged=pick(hyd.flagged),
+            scheme_weights=pick(hyd.scheme_weights, 2))
+    from scipy.interpolate import CubicSpline
+
+    spline = lambda a, axis=1: None if a is None else CubicSpline(grid, a, axis=axis)(target)  # noqa: E731
+    hi = np.clip(np.searchsorted(grid, target), 1, grid.size - 1)
+    flags = np.asarray(hyd.flagged)
+    return dataclasses.replace(
+        hyd, omega=np.broadcast_to(target, (hyd.omega.shape[0], target.size)).copy(),
+        added_mass=spline(hyd.added_mass), damping=spline(hyd.damping), potential=spline(hyd.potential),
+        far_field=spline(hyd.far_field), flagged=flags[:, hi - 1] | flags[:, hi],
+        scheme_weights=None if hyd.scheme_weights is None else np.clip(spline(hyd.scheme_weights, 2), 0.0, 1.0))
 
 
 def _check_options(
@@ -250,7 +367,7 @@ def _vessel(
 
 
 def _section_hydrodynamics(
-    vessel: Vessel, freq: EncounterFrequencies, interaction: str, lid: bool, rho: float, g: float, *,
+    vessel: Vessel, omega: np.ndarray, speed: float, interaction: str, lid: bool, rho: float, g: float, *,
     lateral: bool = False,
 ) -> SectionHydrodynamics:
     """The sections' heave coefficients at |omega_e| (floored), once per evaluation, with the interaction scheme.
@@ -263,11 +380,10 @@ def _section_hydrodynamics(
     scheme = "none" if vessel.separation is None else interaction
     weights = None
     if scheme == "auto":
-        weights = choose_schemes(freq.omega_solve, freq.speed, vessel.separation, vessel.sections, g=g)
+        weights = choose_schemes(omega, speed, vessel.separation, vessel.sections, g=g)
     return section_hydrodynamics(
-        vessel.sections, freq.omega_solve, modes=("heave", *LATERAL_MODES) if lateral else ("heave",),
-        separation=vessel.separation,
-        interaction=scheme, lid=lid, speed=freq.speed, weights=weights, rho=rho, g=g,
+        vessel.sections, omega, modes=("heave", *LATERAL_MODES) if lateral else ("heave",),
+        separation=vessel.separation, interaction=scheme, lid=lid, speed=speed, weights=weights, rho=rho, g=g,
     )
 
 

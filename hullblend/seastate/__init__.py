@@ -5,6 +5,7 @@ Modules
 spectra      Bretschneider (ITTC), Pierson-Moskowitz and JONSWAP spectra, their periods and
              moments; :class:`SeaState` and :func:`parse_sea`
 encounter    encounter frequency and the wave spectrum over the encounter frequency
+points       :func:`lateral_statistics`: sway, roll, yaw and the motions at points off the centreline
 statistics   response moments, RMS and significant values, motion-sickness incidence
              (O'Hanlon & McCauley 1974), water contacts (Rice 1944) and slams (Ochi 1964);
              :func:`sea_statistics`, the glue to a :class:`hullblend.seakeeping.MotionResponse`
@@ -17,6 +18,7 @@ over omega0, never over the encounter frequency (St. Denis & Pierson 1953).
 from __future__ import annotations
 
 from .encounter import encounter_frequency, encounter_spectrum
+from .points import LateralStatistics, PointStatistics, lateral_statistics
 from .spectra import (
     SPECTRA,
     SeaState,
@@ -44,6 +46,9 @@ from .statistics import (
 )
 
 __all__ = [
+    "LateralStatistics",
+    "PointStatistics",
+    "lateral_statistics",
     "SPECTRA",
     "bretschneider",
     "pierson_moskowitz",

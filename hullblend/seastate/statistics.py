@@ -245,7 +245,7 @@ class SeaStatistics:
 
 
 @dataclass(frozen=True, eq=False)
-class _SeaIntegral:
+class SeaIntegral:
     """A response's squared transfer functions integrated against a sea over the wave frequency.
 
     The response's grid (``w_grid``, sorted by ``order``) is interpolated linearly onto the
@@ -266,7 +266,7 @@ class _SeaIntegral:
         return response_moments(self.omega0, self.omega_e, np.sqrt(np.maximum(h2, 0.0)), self.s)
 
 
-def _sea_integral(response: MotionResponse, sea: SeaState, n_interp: int, g: float) -> _SeaIntegral:
+def sea_integral(response: MotionResponse, sea: SeaState, n_interp: int, g: float) -> SeaIntegral:
     """The integration over the response's frequency range, with a warning when it misses the sea's energy."""
     w_grid = np.asarray(response.omega)
     order = np.argsort(w_grid)
@@ -278,7 +278,7 @@ def _sea_integral(response: MotionResponse, sea: SeaState, n_interp: int, g: flo
         log.warning("the frequency grid captures only %.0f %% of the sea's energy: widen the frequency range "
                     "(freq_nd)", 100 * captured)
     we = np.interp(w, w_grid, np.asarray(response.omega_e)[order])
-    return _SeaIntegral(w_grid=w_grid, order=order, omega0=w, omega_e=we, s=s, captured=captured)
+    return SeaIntegral(w_grid=w_grid, order=order, omega0=w, omega_e=we, s=s, captured=captured)
 
 
 def _stations(
@@ -294,7 +294,7 @@ def _stations(
 
 
 def _position_statistics(
-    response: MotionResponse, integral: _SeaIntegral, x: float, draft: float, clearance: float | None,
+    response: MotionResponse, integral: SeaIntegral, x: float, draft: float, clearance: float | None,
     threshold_velocity: float, g: float,
 ) -> PositionStatistics:
     """Absolute and relative vertical motion at station x, its MSI, water contacts and slams (module docstring)."""
@@ -370,7 +370,7 @@ def sea_statistics(
     SeaStatistics
     """
     gg = float(response.settings.get("g", GRAVITY)) if g is None else g
-    integral = _sea_integral(response, sea, n_interp, gg)
+    integral = sea_integral(response, sea, n_interp, gg)
     mh = integral.moments(np.abs(response.heave_complex) ** 2)
     mp = integral.moments(np.abs(response.pitch_complex) ** 2)
     stations = _stations(response, positions, drafts, hull)
