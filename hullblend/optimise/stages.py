@@ -8,7 +8,8 @@ it runs, so that loading a study stays cheap. Registered on import:
   fixed wetted length and displacement, refined if the study asks;
 - ``distortion``: Pien & Lee (1972) effective-hull streamline distortion into a demihull;
 - ``hydrostatics``: the particulars, GM_T = KB + BM_T - KG;
-- ``seakeeping``: strip-theory heave and pitch (Salvesen, Tuck & Faltinsen 1970);
+- ``seakeeping``: strip-theory motions (Salvesen, Tuck & Faltinsen 1970) at the headings the objectives
+  need, with sway, roll and yaw when one needs them;
 - ``resistance``: Michell wave resistance and ITTC-57 friction of the vessel.
 """
 
@@ -24,7 +25,11 @@ from ..conventions import GRAVITY
 from .registry import ObjectiveSpec, Stage, load_parents, module_has, register_stage
 from .study import Study
 
-__all__ = ["separation", "froude_number", "frequency_grid", "resistance_froude", "nominal_length"]
+__all__ = ["separation", "froude_number", "frequency_grid", "resistance_froude", "nominal_length",
+           "seakeeping_headings", "objective_headings", "LATERAL_OBJECTIVES"]
+
+#: objective kinds that need the lateral modes (sway, roll, yaw) solved
+LATERAL_OBJECTIVES = frozenset({"peak_roll", "rms_lateral_acc"})
 
 
 @functools.lru_cache(maxsize=16)
@@ -138,32 +143,61 @@ def _hydrostatics(ctx: dict[str, Any], study: Study) -> None:
         p["gm_t"] = hs.kb + hs.bm_t - kg
 
 
+def seakeeping_headings(study: Study) -> tuple[list[float], bool]:
+    """The headings the study's objectives need (the condition's first) and whether any needs the lateral modes.
+
+    An objective's ``heading_deg`` (a number or a list) adds its headings; the kinds of
+    :data:`LATERAL_OBJECTIVES`, and any objective at a ``point`` off the centreline, need sway, roll and yaw.
+    """
+    headings = [float(study.condition["heading_deg"])]
+    lateral = False
+    for spec in study.objectives:
+        for h in objective_headings(spec, study.condition):
+            if h not in headings:
+                headings.append(h)
+        point = spec.options.get("point")
+        lateral |= spec.kind in LATERAL_OBJECTIVES or (point is not None and float(point[1]) != 0.0)
+    return headings, lateral
+
+
+def objective_headings(spec: ObjectiveSpec, condition: dict[str, Any]) -> list[float]:
+    """An objective's headings, deg: its ``heading_deg`` (number or list), else the condition's."""
+    h = spec.options.get("heading_deg", condition["heading_deg"])
+    return [float(v) for v in (h if isinstance(h, list) else [h])]
+
+
 def _seakeeping(ctx: dict[str, Any], study: Study) -> None:
-    """Strip-theory heave and pitch (Salvesen, Tuck & Faltinsen 1970) over the study's frequency band.
+    """Strip-theory motions (Salvesen, Tuck & Faltinsen 1970) over the study's frequency band and headings.
 
     The seakeeping takes its lengths on the candidate's L_WL; with r = L_N / L_WL (:func:`nominal_length`)
     the study's Fn, S/L, k_yy/L and omega0 sqrt(L_N/g) become Fn sqrt(r), r S/L, r k_yy/L and
     omega0 sqrt(L_WL/g) = omega0 sqrt(L_N/g) / sqrt(r), and the accelerations omega_e^2 |eta3| L/(g A) and
     omega_e^2 |eta5| L/(g k A) are brought to L_N by the factor r (Doctors 1996 non-dimensionalises on L_N).
+    Several headings (:func:`seakeeping_headings`) share the section solutions
+    (:func:`hullblend.seakeeping.seakeeping_headings`); the flagged count is the largest over them.
     """
-    from ..seakeeping import seakeeping
+    from ..seakeeping import seakeeping_headings as solve_headings
 
     p = ctx["particulars"]
     r = nominal_length(ctx, study) / p["length_wl"]
     s = separation(ctx, study)
     f = frequency_grid(study.condition)
+    headings, lateral = seakeeping_headings(study)
+    v = study.vessel
     kw: dict[str, Any] = dict(
-        s_over_l=None if s is None else s * r, heading_deg=study.condition["heading_deg"],
-        freq_nd=f / math.sqrt(r), kyy=study.vessel["kyy"] * r, lcg=p["lcg"],
+        s_over_l=None if s is None else s * r, freq_nd=f / math.sqrt(r), kyy=v["kyy"] * r, lcg=p["lcg"],
         interaction=study.condition["interaction"], n_sections=study.condition["n_sections"],
-        n_segments=study.condition["n_segments"],
+        n_segments=study.condition["n_segments"], kxx=v.get("kxx", 0.4),
+        kzz=None if v.get("kzz") is None else v["kzz"] * r, roll_damping=v.get("roll_damping"),
+        lateral=None if lateral else False,
     )
     if ctx["decoded"]["kg"] is not None:
         kw["kg"] = float(ctx["decoded"]["kg"])
-    m = seakeeping(ctx["demihull"], froude_number(ctx, study) * math.sqrt(r), **kw)
+    responses = solve_headings(ctx["demihull"], froude_number(ctx, study) * math.sqrt(r), headings, **kw)
+    m = responses[0]
     ctx["motions"] = m
-    flagged = np.asarray(m.flagged, dtype=bool)
-    p["n_flagged_frequencies"] = int(flagged.sum())
+    ctx["motions_by_heading"] = dict(zip(headings, responses))
+    p["n_flagged_frequencies"] = max(int(np.asarray(x.flagged, dtype=bool).sum()) for x in responses)
     ctx["curves"] = {
         "freq_nd": f.tolist(),
         "heave_acc_nd": (r * np.asarray(m.heave_acc_nd, float)).tolist(),

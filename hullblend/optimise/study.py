@@ -10,10 +10,11 @@ parser per table in :mod:`~hullblend.optimise.tables`)::
     [hull]       parents, base, fix, length, volume, refine
     [blend.P]    value = c  |  min, max [, per_axis]        blend factor of parent P
     [vessel]     type, s_over_l (value or {min, max}), distortion, distortion_model,
-                 kyy, lcg_over_l (value or {min, max}), kg (value or {min, max})
+                 kyy, lcg_over_l (value or {min, max}), kg (value or {min, max}), kxx, kzz,
+                 roll_damping
     [condition]  fn | speed, heading_deg, freq_nd = [A, B, N], interaction,
                  n_sections, n_segments, sea = {hs, tp, spectrum}, resistance_fn
-    [[objectives]]  kind, name, band, position, direction, fn
+    [[objectives]]  kind, name, band, position, point, heading_deg, direction, fn
     [constraints]   gm_t_min, b_over_t_min/max, l_over_b_min/max, ...
     [ga]         population, generations, seed, crossover_prob, crossover_eta,
                  mutation_prob, mutation_eta, mutation_indpb, tournament_size, elite

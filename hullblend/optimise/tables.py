@@ -40,12 +40,13 @@ AXES = ("x", "y", "z")
 _TOP_KEYS = {"name", "description", "plugins", "hull", "blend", "vessel", "condition", "objectives", "constraints", "ga"}
 _HULL_KEYS = {"parents", "base", "fix", "length", "volume", "refine"}
 _BLEND_KEYS = {"value", "min", "max", "per_axis"}
-_VESSEL_KEYS = {"type", "s_over_l", "distortion", "distortion_model", "kyy", "lcg_over_l", "kg"}
+_VESSEL_KEYS = {"type", "s_over_l", "distortion", "distortion_model", "kyy", "lcg_over_l", "kg", "kxx", "kzz",
+                "roll_damping"}
 _CONDITION_KEYS = {
     "fn", "speed", "heading_deg", "freq_nd", "interaction", "n_sections", "n_segments", "sea", "resistance_fn",
 }
 _SEA_KEYS = ("hs", "tp", "spectrum", "gamma")
-_OBJECTIVE_KEYS = {"kind", "name", "band", "position", "direction", "fn"}
+_OBJECTIVE_KEYS = {"kind", "name", "band", "position", "direction", "fn", "heading_deg", "point"}
 _CONSTRAINT_KEYS = {
     "gm_t_min", "b_over_t_min", "b_over_t_max", "l_over_b_min", "l_over_b_max", "max_lateral_shift_max",
     "volume_change_max", "flagged_frequencies_max",
@@ -341,6 +342,11 @@ def parse_vessel(data: dict[str, Any], ck: Checker) -> tuple[dict[str, Any], lis
     vessel["distortion_model"] = ck.choice(vessel_in.get("distortion_model", "thin-ship"),
                                            "vessel.distortion_model", ("thin-ship", "panel"))
     vessel["kyy"] = ck.number(vessel_in.get("kyy", 0.25), "vessel.kyy", 0.0, 2.0, strict_low=True)
+    vessel["kxx"] = ck.number(vessel_in.get("kxx", 0.4), "vessel.kxx", 0.0, 2.0, strict_low=True)
+    kzz = vessel_in.get("kzz")
+    vessel["kzz"] = None if kzz is None else ck.number(kzz, "vessel.kzz", 0.0, 2.0, strict_low=True)
+    damping = vessel_in.get("roll_damping")
+    vessel["roll_damping"] = None if damping is None else ck.number(damping, "vessel.roll_damping", 0.0, 1.0)
     return vessel, genes
 
 
@@ -355,6 +361,14 @@ def _frequencies(fr: Any, ck: Checker) -> tuple[float, float, int]:
     if not a < b:
         raise ck.fail("condition.freq_nd", f"has reversed bounds ({a:g} >= {b:g})")
     return a, b, n
+
+
+def heading(value: Any, key: str, ck: Checker) -> float:
+    """A wave heading in [0, 360) deg (180 head seas, ``docs/conventions.md``)."""
+    h = ck.number(value, key, 0.0, 360.0)
+    if h >= 360.0:
+        raise ck.fail(key, f"must be < 360 deg (0 following seas, 180 head seas), got {h:g}")
+    return h
 
 
 def _sea(sea: Any, ck: Checker) -> dict[str, Any] | None:
@@ -406,7 +420,7 @@ def parse_condition(data: dict[str, Any], ck: Checker) -> dict[str, Any]:
     else:
         condition["fn"] = ck.number(cond_in.get("fn", 0.5), "condition.fn", 0.0)
         condition["speed"] = None
-    condition["heading_deg"] = ck.number(cond_in.get("heading_deg", 180.0), "condition.heading_deg", -360.0, 360.0)
+    condition["heading_deg"] = heading(cond_in.get("heading_deg", 180.0), "condition.heading_deg", ck)
     condition["freq_nd"] = _frequencies(cond_in.get("freq_nd", [0.5, 4.0, 36]), ck)
     condition["interaction"] = _interaction(cond_in.get("interaction", "2d"), ck)
     condition["n_sections"] = ck.integer(cond_in.get("n_sections", 20), "condition.n_sections", 3)

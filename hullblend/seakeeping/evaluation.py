@@ -227,7 +227,7 @@ def seakeeping_headings(
     freqs = [encounter_frequencies(fnd, length, fn * math.sqrt(g * length), h, g) for h in headings]
     if lateral is None:
         lateral = any(abs(math.sin(math.radians(h))) >= TOL.seakeeping.head_seas_sine for h in headings)
-    grid = np.unique(np.round(np.concatenate([f.omega_solve for f in freqs]), 12))
+    grid = np.unique(np.concatenate([f.omega_solve for f in freqs]))
     interpolate = reuse == "interpolate" and grid.size > REUSE_GRID * fnd.size
     if interpolate:
         grid = np.geomspace(grid[0], grid[-1], REUSE_GRID * fnd.size)
@@ -264,7 +264,7 @@ def hydrodynamics_at(hyd: SectionHydrodynamics, omega: np.ndarray, interpolate: 
     hyd : SectionHydrodynamics
         Solutions on a sorted grid of frequencies (the same for every section).
     omega : ndarray, shape (n_freq,)
-        The frequencies wanted, rad/s (each on the grid to 1e-12 unless ``interpolate``).
+        The frequencies wanted, rad/s (each one of the grid's unless ``interpolate``).
     interpolate : bool
         Cubic-spline interpolation in omega of the added mass, damping, potentials, far-field amplitudes and
         scheme weights (flags: those of either neighbour).
@@ -276,7 +276,7 @@ def hydrodynamics_at(hyd: SectionHydrodynamics, omega: np.ndarray, interpolate: 
     grid = np.asarray(hyd.omega)[0]
     target = np.asarray(omega, float)
     if not interpolate:
-        idx = np.searchsorted(grid, np.round(target, 12))
+        idx = np.searchsorted(grid, target)
         pick = lambda a, axis=1: None if a is None else np.take(a, idx, axis=axis)  # noqa: E731
         return dataclasses.replace(
             hyd, omega=pick(hyd.omega), added_mass=pick(hyd.added_mass), damping=pick(hyd.damping),
