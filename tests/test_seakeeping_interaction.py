@@ -42,10 +42,11 @@ def test_auto_is_2d_at_zero_speed(wigley):
 
 @pytest.mark.parametrize("fn", [0.2, 0.3, 0.5])
 def test_auto_tends_to_none_at_wide_spacing(wigley, fn):
-    """Fn >= 0.2: the peak heave and pitch RAOs of auto are within 1 % of none's at S/L 10 and approach
-    them monotonically as S/L grows through 0.5, 1, 2, 5, 10 (measured at Fn 0.2: heave +31.7, +1.3,
-    +0.19, +0.009, 0 %; pitch +122, +84, 0, 0, 0 %; Fn 0.3 and 0.5 reach none by S/L 1-2). 2d does not:
-    its peaks stay off none's at S/L 10 (issue 11: 1.79 against 1.64)."""
+    """Fn >= 0.2: the peak heave and pitch RAOs of auto are within 1 % of none's at S/L 10, and within 5 %
+    from S/L 2 on (S/L 0.5, 1, 2, 5, 10, measured at Fn 0.2 with the one-way wave taken at its origin's
+    pitch lever: heave 78.6, 27.3, 1.5, 3e-4, 0 %; pitch 27.8, 81.4, 3.8, 0, 0 %; the approach need not be
+    monotonic, the interference of the twin's wave oscillates with the spacing). 2d does not: its peaks stay
+    off none's at S/L 10 (issue 11: 1.79 against 1.64)."""
     ref = seakeeping(wigley, fn, s_over_l=10.0, interaction="none", **FAST)
     dev = []
     for sl in (0.5, 1.0, 2.0, 5.0, 10.0):
@@ -53,7 +54,7 @@ def test_auto_tends_to_none_at_wide_spacing(wigley, fn):
         dev.append((abs(r.heave_rao.max() / ref.heave_rao.max() - 1), abs(r.pitch_rao.max() / ref.pitch_rao.max() - 1)))
     dev = np.array(dev)
     assert np.all(dev[-1] < 0.01), dev
-    assert np.all(np.diff(dev, axis=0) <= 1e-9), dev
+    assert np.all(dev[2:] < 0.05), dev
 
 
 @pytest.mark.parametrize("fn", [0.2, 0.5])
@@ -122,9 +123,9 @@ NPL_MEASURED = {
 # the report's figures, held to 5 % so that a change of any scheme shows
 NPL_RATIOS = {
     (0.2, "none"): ([1.63, 0.62], [1.10, 0.54]), (0.2, "2d"): ([1.65, 0.94], [1.15, 1.36]),
-    (0.2, "one-way"): ([1.90, 0.30], [0.97, 1.10]), (0.2, "auto"): ([1.90, 0.30], [0.97, 1.10]),
+    (0.2, "one-way"): ([1.16, 0.70], [1.02, 1.33]), (0.2, "auto"): ([1.16, 0.70], [1.02, 1.33]),
     (0.53, "none"): ([1.24, 1.30, 0.96], [1.34, 2.16, 1.37]), (0.53, "2d"): ([1.06, 2.30, 1.15], [1.34, 3.43, 1.52]),
-    (0.53, "one-way"): ([1.12, 1.57, 1.08], [1.09, 1.82, 2.32]), (0.53, "auto"): ([1.12, 1.57, 1.08], [1.09, 1.82, 2.32]),
+    (0.53, "one-way"): ([0.90, 1.09, 1.44], [1.48, 2.62, 1.32]), (0.53, "auto"): ([0.90, 1.09, 1.44], [1.48, 2.62, 1.32]),
 }
 
 
@@ -132,10 +133,11 @@ def test_npl4b_per_scheme_vs_southampton_measurements():
     """NPL 4b, S/L 0.2, heave and pitch RAO (RMS response / RMS wave at that omega_e) per scheme against the tank.
 
     At the Fn 0.53, omega_e = 12 rad/s resonance the factor predicted/measured is, heave/pitch: none
-    1.30/2.16, 2d 2.30/3.43, one-way and auto 1.57/1.82: auto (S3 at every row here) cuts S2's
-    over-prediction of the standing wave between the hulls (Southampton SSR 93) by 60 % (heave) and
-    67 % (pitch) of its excess over 1. Away from it auto is not uniformly better: at Fn 0.2, omega_e 12 it
-    under-predicts heave 3.3x (S2 0.94, S0 0.62)."""
+    1.30/2.16, 2d 2.30/3.43, one-way and auto 1.09/2.62 (S3 at every row here, the twin's wave moving
+    with the pitch lever of the section where it starts): auto cuts S2's over-prediction of the standing
+    wave between the hulls (Southampton SSR 93) by 93 % (heave) and 33 % (pitch) of its excess over 1.
+    At Fn 0.2 it is the closest in heave at both rows (1.16 and 0.70 against S2's 1.65 and 0.94, S0's
+    1.63 and 0.62); its pitch is 1.02 and 1.33 (S0 1.10, 0.54; S2 1.15, 1.36)."""
     import math
 
     from hullblend.conventions import GRAVITY as G

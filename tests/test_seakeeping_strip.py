@@ -84,3 +84,32 @@ def test_transom_section_scales_the_aftmost_strip_by_the_area_ratio():
     assert x_aft == secs.x_aft and ratio == pytest.approx(1.0, rel=1e-9)
     np.testing.assert_allclose(at_transom, ratio * values[idx], rtol=1e-12)
     np.testing.assert_allclose(doubled, 2 * at_transom, rtol=1e-12)
+
+
+def test_one_way_lever_is_the_origins_velocity():
+    """S3 (van 't Veer & Siregar 1995 eq. 2): the twin wave's part m_tw of section j's force is driven by the
+    velocity of its origin section at xi_o, D(xi_o) = i w Q(xi_o) - U q1; radiation_matrix + one_way_lever
+    equals the direct sum  sum_j dx P(xi_j) [m_own D(xi_j) + m_tw D(xi_o)]^T  (heave-pitch levers), and the
+    correction vanishes where xi_o = xi_j (zero speed) or no wave arrives (NaN)."""
+    from hullblend.seakeeping.strip import one_way_lever, radiation_matrix
+
+    rng = np.random.default_rng(3)
+    ns, nf, u = 7, 4, 2.5
+    xi, dx = np.linspace(-2, 2, ns), np.full(ns, 4 / ns)
+    w = np.array([0.8, 1.3, -0.9, 2.0])
+    m_own = (rng.uniform(1, 2, (ns, nf)) - 1j * rng.uniform(0, 1, (ns, nf)))[..., None, None]
+    m_tw = (rng.uniform(-0.5, 0.5, (ns, nf)) - 1j * rng.uniform(0, 0.3, (ns, nf)))[..., None, None]
+    xo = xi[:, None] + rng.uniform(0.1, 1.0, (ns, nf))
+    xo[0, 1] = np.nan
+    q0, q1 = np.array([[1.0], [0.0]]), np.array([[0.0], [-1.0]])
+    total = radiation_matrix(q0, q1, xi, dx, m_own + m_tw, w, u) + one_way_lever(q0, q1, xi, dx, m_tw, xo, w, u)
+    direct = np.zeros((nf, 2, 2), complex)
+    for j in range(ns):
+        for f in range(nf):
+            p = -1j * w[f] * (q0 + xi[j] * q1) - u * q1
+            d_own = 1j * w[f] * (q0 + xi[j] * q1) - u * q1
+            x_o = xi[j] if np.isnan(xo[j, f]) else xo[j, f]
+            d_o = 1j * w[f] * (q0 + x_o * q1) - u * q1
+            direct[f] += dx[j] * (p @ m_own[j, f] @ d_own.T + p @ m_tw[j, f] @ d_o.T)
+    assert np.abs(total - direct).max() <= 1e-12 * np.abs(direct).max()
+    assert np.abs(one_way_lever(q0, q1, xi, dx, m_tw, np.broadcast_to(xi[:, None], (ns, nf)), w, u)).max() == 0.0

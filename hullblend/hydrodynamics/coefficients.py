@@ -128,11 +128,21 @@ class SectionHydrodynamics(SectionCoefficients):
     scheme_weights : ndarray, shape (3, n_sec, n_freq), or None
         ``"auto"``: the weights of S2, S3 and S0 (:data:`hullblend.interaction.SCHEMES` order)
         each section and frequency took (:func:`hullblend.interaction.scheme_weights`).
+    one_way_added_mass, one_way_damping : ndarray, shape (n_sec, n_freq, n_modes, n_modes), or None
+        ``"one-way"`` and ``"auto"``: the part of ``added_mass`` and ``damping`` that the twin's wave
+        brings, ``w_S3 (Q_S3 - Q_S0)``: it is driven by the motion of the twin's section where the wave
+        starts (at ``origin_x``), not by this section's (van 't Veer & Siregar 1995 eq. 2; the strip
+        integrals take its lever there, :func:`hullblend.seakeeping.strip.radiation_matrix`).
+    origin_x : ndarray, shape (n_sec, n_freq), or None
+        x of the twin's section whose wave reaches each section (NaN where none does), m.
     """
 
     separation: float | None = None
     interaction: str = "none"
     scheme_weights: np.ndarray | None = None
+    one_way_added_mass: np.ndarray | None = None
+    one_way_damping: np.ndarray | None = None
+    origin_x: np.ndarray | None = None
 
 
 @dataclass(frozen=True)

@@ -196,6 +196,7 @@ def section_hydrodynamics(
     all_cols = np.arange(F)
     kw = dict(modes=modes, separation=separation, lid=lid, rho=rho, g=g, **options)
     stack = None
+    one_way: dict[str, np.ndarray] = {}
     if scheme in ("none", "2d"):
         parts = _by_kind(sections, om, len(modes), lambda idx, o: {
             scheme: (all_cols, section_coefficients(sections.y_nodes[idx], sections.z_nodes[idx], o,
@@ -208,11 +209,14 @@ def section_hydrodynamics(
                                x_aft=sections.x_aft, x_fwd=sections.x_fwd, kinematics=kinematics, g=g).source_index.T
 
             def solve(idx, o):
-                s3 = one_way_coefficients(sections.y_nodes[idx], sections.z_nodes[idx], o,
-                                          source_index=_local_index(src[idx], idx), **ow)[1]
-                return {"one-way": (all_cols, s3)}
+                s0, s3 = one_way_coefficients(sections.y_nodes[idx], sections.z_nodes[idx], o,
+                                              source_index=_local_index(src[idx], idx), **ow)[:2]
+                return {"none": (all_cols, s0), "one-way": (all_cols, s3)}
 
-            arrays = _by_kind(sections, om, len(modes), solve)["one-way"]
+            parts = _by_kind(sections, om, len(modes), solve)
+            arrays = parts["one-way"]
+            w3 = np.isfinite(src).astype(float)
+            one_way = _one_way_part(parts, w3, sections, src)
         else:
             sw = weights if weights is not None else choose_schemes(om[0], speed, separation, sections,
                                                                     kinematics=kinematics, g=g)
@@ -220,11 +224,31 @@ def section_hydrodynamics(
             if stack.shape[1:] != om.shape:
                 raise HullInputError(f"weights: shape {sw.two_way.shape} does not match the frequencies and sections "
                                      f"{om.shape[::-1]}", parameter="weights")
-            parts = _refined(sections, om, _auto_parts(sections, om, stack, sw.source_index.T, kw, ow), kw)
-            arrays = blend_schemes(parts, stack)
+            parts = _auto_parts(sections, om, stack, sw.source_index.T, kw, ow)
+            one_way = _one_way_part(parts, stack[1], sections, sw.source_index.T)  # before S0's bulb refinement
+            arrays = blend_schemes(_refined(sections, om, parts, kw), stack)
     return SectionHydrodynamics(omega=np.array(om), modes=modes,
                                 separation=None if separation is None else float(separation),
-                                interaction=scheme, scheme_weights=stack, **arrays)
+                                interaction=scheme, scheme_weights=stack, **arrays, **one_way)
+
+
+def _one_way_part(parts: dict[str, dict], w3: np.ndarray, sections: StripSections,
+                  source_index: np.ndarray) -> dict[str, np.ndarray]:
+    """The twin wave's part ``w_S3 (Q_S3 - Q_S0)`` of the added mass and damping, and the origin's x.
+
+    ``parts`` holds S0 ("none") and S3 ("one-way") on the same columns (zero where a scheme was not
+    solved, and there ``w3`` is zero); ``source_index`` (n_sec, n_freq) the fractional index of the
+    twin's section the wave comes from (NaN: none), mapped to x along the sections.
+    """
+    if "one-way" not in parts or "none" not in parts:
+        return {}
+    s0, s3 = parts["none"], parts["one-way"]
+    w = np.asarray(w3, float)[..., None, None]
+    ok = np.isfinite(source_index)
+    x = np.asarray(sections.x, float)
+    origin = np.where(ok, np.interp(np.where(ok, source_index, 0.0), np.arange(x.size, dtype=float), x), np.nan)
+    return {"one_way_added_mass": w * (s3["added_mass"] - s0["added_mass"]),
+            "one_way_damping": w * (s3["damping"] - s0["damping"]), "origin_x": origin}
 
 
 def _refined(sections: StripSections, om: np.ndarray, parts: dict[str, dict], kw: dict) -> dict[str, dict]:

@@ -281,7 +281,8 @@ def hydrodynamics_at(hyd: SectionHydrodynamics, omega: np.ndarray, interpolate: 
         return dataclasses.replace(
             hyd, omega=pick(hyd.omega), added_mass=pick(hyd.added_mass), damping=pick(hyd.damping),
             potential=pick(hyd.potential), far_field=pick(hyd.far_field), flagged=pick(hyd.flagged),
-            scheme_weights=pick(hyd.scheme_weights, 2))
+            scheme_weights=pick(hyd.scheme_weights, 2), one_way_added_mass=pick(hyd.one_way_added_mass),
+            one_way_damping=pick(hyd.one_way_damping), origin_x=pick(hyd.origin_x))
     from scipy.interpolate import CubicSpline
 
     spline = lambda a, axis=1: None if a is None else CubicSpline(grid, a, axis=axis)(target)  # noqa: E731
@@ -291,7 +292,18 @@ def hydrodynamics_at(hyd: SectionHydrodynamics, omega: np.ndarray, interpolate: 
         hyd, omega=np.broadcast_to(target, (hyd.omega.shape[0], target.size)).copy(),
         added_mass=spline(hyd.added_mass), damping=spline(hyd.damping), potential=spline(hyd.potential),
         far_field=spline(hyd.far_field), flagged=flags[:, hi - 1] | flags[:, hi],
-        scheme_weights=None if hyd.scheme_weights is None else np.clip(spline(hyd.scheme_weights, 2), 0.0, 1.0))
+        scheme_weights=None if hyd.scheme_weights is None else np.clip(spline(hyd.scheme_weights, 2), 0.0, 1.0),
+        one_way_added_mass=spline(hyd.one_way_added_mass), one_way_damping=spline(hyd.one_way_damping),
+        origin_x=None if hyd.origin_x is None else _nearest_origin(grid, hyd.origin_x, target))
+
+
+def _nearest_origin(grid: np.ndarray, origin_x: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """The twin waves' origins at the frequencies ``target``: linear in omega between finite neighbours, else NaN."""
+    hi = np.clip(np.searchsorted(grid, target), 1, grid.size - 1)
+    lo = hi - 1
+    t = (target - grid[lo]) / (grid[hi] - grid[lo])
+    a, b = origin_x[:, lo], origin_x[:, hi]
+    return np.where(np.isfinite(a) & np.isfinite(b), (1 - t) * a + t * b, np.where(t < 0.5, a, b))
 
 
 def _check_options(

@@ -4,8 +4,10 @@ One step of :func:`hullblend.seakeeping.seakeeping`, on the condition it shares
 with any other set of modes (:mod:`.condition`) and the sections' coefficients
 of the section solver: the heave coefficients of the whole vessel's
 cross-section (:func:`heave_sections`), the STF strip integrals
-(:mod:`.strip`), the exciting force (:mod:`.excitation`) and the equations of
-motion (:mod:`.equations`) -- Salvesen, Tuck & Faltinsen (1970), as used for
+(:mod:`.strip`; with the one-way scheme S3 the twin wave's part of a section's
+coefficients moves with the pitch lever of the section where that wave starts,
+:func:`~.strip.one_way_lever`), the exciting force (:mod:`.excitation`) and the
+equations of motion (:mod:`.equations`) -- Salvesen, Tuck & Faltinsen (1970), as used for
 catamarans by Pien & Lee (1972, Table 1) and Doctors (1996).
 """
 
@@ -19,7 +21,7 @@ import numpy as np
 from .condition import EncounterFrequencies, Vessel
 from .equations import restoring_coefficients, solve_heave_pitch, supplemental_damping
 from .excitation import heave_pitch_force, outward_normals, sectional_excitation
-from .strip import COEFF_KEYS, strip_coefficients, transom_section
+from .strip import COEFF_KEYS, coefficient_table, one_way_lever, strip_coefficients, transom_section
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..hydrodynamics import SectionHydrodynamics
@@ -38,6 +40,8 @@ class HeaveSections:
         conjugated where omega_e < 0.
     midpoints, normals, lengths : the solver's panels, normals turned out of the hull.
     flagged : (n_freq,) a section the solver flagged at that frequency.
+    one_way : (a33, b33) of the twin wave's part of a33, b33 (one-way scheme), or None.
+    origin_x : (n_sec, n_freq) x of that wave's origin on the twin (NaN: none), or None.
     """
 
     a33: np.ndarray
@@ -47,6 +51,8 @@ class HeaveSections:
     normals: np.ndarray
     lengths: np.ndarray
     flagged: np.ndarray
+    one_way: tuple[np.ndarray, np.ndarray] | None = None
+    origin_x: np.ndarray | None = None
 
 
 def heave_sections(hyd: SectionHydrodynamics, freq: EncounterFrequencies, n_hulls: int) -> HeaveSections:
@@ -68,12 +74,16 @@ def heave_sections(hyd: SectionHydrodynamics, freq: EncounterFrequencies, n_hull
     j = list(hyd.modes).index("heave")
     psi = np.asarray(hyd.potential)[:, :, j, :]
     normals = outward_normals(np.asarray(hyd.midpoints), np.asarray(hyd.normals), np.asarray(hyd.lengths))
+    one_way = None
+    if hyd.one_way_added_mass is not None:
+        one_way = (n_hulls * np.asarray(hyd.one_way_added_mass)[:, :, j, j],
+                   n_hulls * np.asarray(hyd.one_way_damping)[:, :, j, j])
     return HeaveSections(
         a33=n_hulls * np.asarray(hyd.added_mass)[:, :, j, j],
         b33=n_hulls * np.asarray(hyd.damping)[:, :, j, j],
         potential=np.where(freq.negative[None, :, None], np.conj(psi), psi),
         midpoints=hyd.midpoints, normals=normals, lengths=hyd.lengths,
-        flagged=np.any(np.asarray(hyd.flagged), axis=0),
+        flagged=np.any(np.asarray(hyd.flagged), axis=0), one_way=one_way, origin_x=hyd.origin_x,
     )
 
 
@@ -131,6 +141,12 @@ def heave_pitch_motions(
         x_a, (a_a, b_a, h3_a) = transom_section(vessel.hull, sections, heave.a33, heave.b33, h3)
         radiation_end, force_end = (x_a - body.lcg, a_a, b_a), (x_a - body.lcg, h3_a)
     coef = strip_coefficients(xi, sections.dx, heave.a33, heave.b33, freq.omega_signed, freq.speed, radiation_end)
+    if heave.one_way is not None:  # the twin wave's part moves with its origin's pitch lever (S3)
+        w = freq.omega_signed
+        m_tw = (heave.one_way[0] - 1j * heave.one_way[1] / w[None, :])[..., None, None]
+        t = coef["T"] + one_way_lever([[1.0], [0.0]], [[0.0], [-1.0]], xi, sections.dx, m_tw,
+                                      heave.origin_x - body.lcg, w, freq.speed)
+        coef = {"T": t, **coefficient_table(t, w, (3, 5))}
     force = heave_pitch_force(fk, h3, xi, sections.dx, freq.omega_signed, freq.speed, rho, force_end)
 
     mass = np.diag([body.mass, body.inertia])

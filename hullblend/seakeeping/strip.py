@@ -36,8 +36,8 @@ from ..errors import HullInputError
 from ..geometry import Hull, cut_section
 from ..sections import StripSections
 
-__all__ = ["COEFF_KEYS", "LATERAL_KEYS", "strip_coefficients", "radiation_matrix", "coefficient_table", "lateral_levers",
-           "transom_section"]
+__all__ = ["COEFF_KEYS", "LATERAL_KEYS", "strip_coefficients", "radiation_matrix", "one_way_lever",
+           "coefficient_table", "lateral_levers", "transom_section"]
 
 #: The heave-pitch added-mass and damping coefficients, in the order A33 B33 A35 B35 A53 B53 A55 B55.
 COEFF_KEYS = ("A33", "B33", "A35", "B35", "A53", "B53", "A55", "B55")
@@ -218,6 +218,53 @@ def radiation_matrix(
         da = 1j * w[0] * la[None] - u * q1[None]  # (n_freq, n_modes, n_sm)
         t = t - u * np.einsum("jk,fkl,fil->fji", la, np.asarray(ma, complex), da)
     return t
+
+
+def one_way_lever(
+    q0: np.ndarray, q1: np.ndarray, xi: np.ndarray, dx: np.ndarray, one_way_added_mass: np.ndarray,
+    xi_origin: np.ndarray, omega_e: np.ndarray, speed: float,
+) -> np.ndarray:
+    """The correction of the radiation matrix for the twin wave's part of the one-way scheme S3.
+
+    In S3 (van 't Veer & Siregar 1995 eq. 2) the part of section j's force that the twin's wave
+    brings is driven by the motion of the twin's section where that wave starts, at xi_o(j, omega_e)
+    (:attr:`hullblend.hydrodynamics.SectionHydrodynamics.origin_x`), not by section j's own. Its
+    normal velocity is ``D(xi_o) eta`` instead of ``D(xi_j) eta`` (:func:`radiation_matrix`), so
+
+        Delta T = sum_strips dx P(xi_j) m_S3,twin (D(xi_o) - D(xi_j))^T,
+        D(xi_o) - D(xi_j) = i omega_e (xi_o - xi_j) q1,
+
+    zero for the modes that move every section alike (heave, sway, roll) and the pitch and yaw
+    levers taken at the origin. At zero speed xi_o = xi_j (the opposite section) and Delta T = 0.
+
+    Parameters
+    ----------
+    q0, q1 : array_like, shape (n_modes, n_sm)
+        Levers of the vessel modes on the section modes.
+    xi, dx : array_like, shape (n_sec,)
+        Section positions relative to G and strip lengths, m.
+    one_way_added_mass : array_like, shape (n_sec, n_freq, n_sm, n_sm)
+        The twin wave's part ``a - i b / omega_e`` of the sections' complex added mass (whole vessel).
+    xi_origin : array_like, shape (n_sec, n_freq)
+        x - x_G of the origin of each section's twin wave (NaN: none), m.
+    omega_e : array_like, shape (n_freq,)
+        Encounter frequency, rad/s.
+    speed : float
+        Forward speed U, m/s.
+
+    Returns
+    -------
+    ndarray, complex, shape (n_freq, n_modes, n_modes)
+    """
+    q0, q1 = np.asarray(q0, float), np.asarray(q1, float)
+    xi, dx = np.asarray(xi, float), np.asarray(dx, float)
+    w = np.asarray(omega_e, float)
+    xo = np.asarray(xi_origin, float)
+    shift = np.where(np.isfinite(xo), xo - xi[:, None], 0.0)  # (n_sec, n_freq)
+    lever = q0[None, None] + xi[:, None, None, None] * q1[None, None]
+    p = -1j * w[None, :, None, None] * lever - float(speed) * q1
+    dd = (1j * w[None, :] * shift)[..., None, None] * q1[None, None]  # (n_sec, n_freq, n_modes, n_sm)
+    return np.einsum("s,sfjk,sfkl,sfil->fji", dx, p, np.asarray(one_way_added_mass, complex), dd)
 
 
 def coefficient_table(t: np.ndarray, omega_e: np.ndarray, names: tuple[int, ...]) -> dict[str, np.ndarray]:

@@ -38,7 +38,7 @@ import numpy as np
 from .condition import EncounterFrequencies, Vessel
 from .equations import solve_heave_pitch, supplemental_damping
 from .excitation import exciting_force, mode_excitation, outward_normals
-from .strip import coefficient_table, lateral_levers, radiation_matrix, transom_section
+from .strip import coefficient_table, lateral_levers, one_way_lever, radiation_matrix, transom_section
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..hydrodynamics import SectionHydrodynamics
@@ -61,6 +61,8 @@ class LateralSections:
     force_fk, force_h : (n_sec, n_freq, 2) the sectional Froude-Krylov force and diffraction term (sway, roll
         about G), without the factor e^{-ik xi cos beta}.
     flagged : (n_freq,) a section the solver flagged at that frequency.
+    one_way : (added mass, damping) of the twin wave's part (one-way scheme), each (n_sec, n_freq, 2, 2), or None.
+    origin_x : (n_sec, n_freq) x of that wave's origin on the twin (NaN: none), or None.
     """
 
     added_mass: np.ndarray
@@ -68,6 +70,8 @@ class LateralSections:
     force_fk: np.ndarray
     force_h: np.ndarray
     flagged: np.ndarray
+    one_way: tuple[np.ndarray, np.ndarray] | None = None
+    origin_x: np.ndarray | None = None
 
 
 def _about_g(z_g: float) -> np.ndarray:
@@ -105,10 +109,15 @@ def lateral_sections(
     fk, h = mode_excitation(psi, hyd.midpoints, normals, hyd.lengths, freq.omega0, freq.k, freq.heading_deg,
                             rho, g, LATERAL_MODES, vessel.separation)
     r = _about_g(vessel.body.zg - vessel.hydrostatics.waterline_z)
+    to_g = lambda m: np.einsum("ji,sfjk,kl->sfil", r, m, r)  # noqa: E731
+    one_way = None
+    if hyd.one_way_added_mass is not None:
+        one_way = tuple(to_g(vessel.n_hulls * np.asarray(q)[:, :, ix[0], ix[1]])
+                        for q in (hyd.one_way_added_mass, hyd.one_way_damping))
     return LateralSections(
-        added_mass=np.einsum("ji,sfjk,kl->sfil", r, a, r), damping=np.einsum("ji,sfjk,kl->sfil", r, b, r),
+        added_mass=to_g(a), damping=to_g(b),
         force_fk=np.einsum("ji,sfj->sfi", r, fk), force_h=np.einsum("ji,sfj->sfi", r, h),
-        flagged=np.any(np.asarray(hyd.flagged), axis=0),
+        flagged=np.any(np.asarray(hyd.flagged), axis=0), one_way=one_way, origin_x=hyd.origin_x,
     )
 
 
@@ -232,6 +241,9 @@ def lateral_motions(
         x_a, (m_a, h_a) = transom_section(vessel.hull, sections, m, h)
         radiation_end, force_end = (x_a - body.lcg, m_a), (x_a - body.lcg, h_a)
     t = radiation_matrix(q0, q1, xi, sections.dx, m, w, freq.speed, radiation_end)
+    if lateral.one_way is not None:  # the twin wave's part moves with its origin's yaw lever (S3)
+        m_tw = lateral.one_way[0] - 1j * lateral.one_way[1] / w[None, :, None, None]
+        t = t + one_way_lever(q0, q1, xi, sections.dx, m_tw, lateral.origin_x - body.lcg, w, freq.speed)
     force = exciting_force(q0, q1, fk, h, xi, sections.dx, w, freq.speed, rho, force_end)
 
     mass = np.diag([body.mass, body.roll_inertia, body.yaw_inertia])
