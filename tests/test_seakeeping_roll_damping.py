@@ -155,6 +155,58 @@ def test_no_bilge_keel_gives_zero_and_a_keel_adds_damping():
     np.testing.assert_array_equal(keel.friction, bare.friction)
 
 
+def _gauss(f, a: float, b: float, n: int = 48) -> float:
+    x, w = np.polynomial.legendre.leggauss(n)
+    t = 0.5 * (b - a) * x + 0.5 * (b + a)
+    return 0.5 * (b - a) * float(np.sum(w * f(t)))
+
+
+def _pressure_integral_by_quadrature(h0: float, m1: float, m2: float, s0: float, cp_minus: float) -> float:
+    """(1/d^2) int C_p l dG of Ikeda's assumed keel pressure, integrated numerically (lengths over d).
+
+    Keels at 45 deg on the bilge circle; rolling starboard up, the starboard keel moves up and out, the port
+    keel down and in. C_p+ (1.2 at the keel, rising linearly in girth from 0 at the centreline and at the
+    waterline) acts on the port bottom and lower bilge and the starboard side and upper bilge; C_p- over
+    the girth s0 behind each keel. Lever of a pressure on the bilge arc at angle t: m4 cos t - m3 sin t.
+    """
+    m3, m4 = 1 - m1 - m2, h0 - m1
+    yb, ys = m4 + m1 * math.pi / 4, 1 - m1 + m1 * math.pi / 4  # girth to the keel
+    lower = lambda t: m4 * np.cos(t) - m3 * np.sin(t)  # noqa: E731
+    b = (_gauss(lambda y: y / yb * y, 0, m4)
+         + _gauss(lambda t: (m4 + m1 * t) / yb * lower(t) * m1, 0, math.pi / 4)
+         + _gauss(lambda s: s / ys * (s - m2), 0, 1 - m1)
+         + _gauss(lambda t: (1 - m1 + m1 * (math.pi / 2 - t)) / ys * -lower(t) * m1, math.pi / 4, math.pi / 2))
+    arc = min(s0, m1 * math.pi / 4)
+    flat = s0 - arc
+    a = (_gauss(lambda t: lower(t) * m1, math.pi / 4 - arc / m1, math.pi / 4)
+         + _gauss(lambda t: -lower(t) * m1, math.pi / 4, math.pi / 4 + arc / m1)
+         + _gauss(lambda y: y, m4 - flat, m4) + _gauss(lambda s: s - m2, 1 - m1 - flat, 1 - m1))
+    return 1.2 * b - cp_minus * a
+
+
+@pytest.mark.parametrize("radius, breadth, phi", [(3.0, 1.0, 0.1), (6.0, 0.3, 0.03)])
+def test_bilge_keel_hull_pressure_is_the_quadrature_of_ikedas_pressure_distribution(radius, breadth, phi):
+    """B_BKH = (4/(3 pi)) rho r_b^2 d^2 omega phi_a f^2 l_BK I, with I integrated numerically, to 1e-3.
+
+    The second case ends the suction region on the bilge arc (S0 < pi R / 4). The tolerance covers
+    Ikeda's rounded closed forms of the arc integrals (m5, m6, 0.215 = 1 - pi/4, 0.414 = sqrt 2 - 1):
+    they agree to about 1.5e-4.
+    """
+    res = damping(roll_amplitude=phi, bilge_radius=radius, bilge_keel_length=75.0, bilge_keel_breadth=breadth)
+    d, h0, og = 12.5, 2.0, 12.5 - 15.0
+    m1, m2 = radius / d, og / d
+    inset = 1 - math.sqrt(0.5)
+    r_b = d * math.hypot(h0 - inset * m1, 1 - m2 - inset * m1)
+    f = 1 + 0.3 * math.exp(-160 * (1 - 0.98))
+    s0 = 0.3 * math.pi * f * r_b * phi + 1.95 * breadth
+    assert (s0 < math.pi * radius / 4) == (radius == 6.0)
+    cp_minus = -22.5 * breadth / (math.pi * f * r_b * phi) - 1.2
+    integral = _pressure_integral_by_quadrature(h0, m1, m2, s0 / d, cp_minus)
+    expected = 4 / (3 * math.pi) * RHO * r_b**2 * d**2 * OMEGA * phi * f**2 * 75.0 * integral
+    np.testing.assert_allclose(res.bilge_keel_pressure, expected, rtol=1e-3)
+    assert res.bilge_radius == radius
+
+
 def test_bilge_keel_normal_force_is_affine_in_amplitude_and_linear_in_length():
     """B_BKN = (8/(3 pi)) rho r_b^3 omega b f^2 l [22.5 b / (pi r_b f) + 2.4 phi_a]: affine in phi_a, ∝ l_BK."""
     b = [damping(roll_amplitude=p, bilge_keel_length=75.0, bilge_keel_breadth=1.0).bilge_keel_normal

@@ -84,6 +84,8 @@ class RollDamping:
         The two parts of the bilge-keel damping: normal force on the keels, pressure on the hull.
     roll_amplitude : float
         The roll amplitude phi_a at which the quadratic parts were linearised, rad.
+    bilge_radius : float
+        The midship bilge radius the bilge-keel parts used (given, or from C_M), m.
     speed : float
         Forward speed U, m/s.
     outside_validity : bool
@@ -101,6 +103,7 @@ class RollDamping:
     bilge_keel: np.ndarray
     total: np.ndarray
     roll_amplitude: float
+    bilge_radius: float
     speed: float
     outside_validity: bool
     validity_notes: tuple[str, ...]
@@ -326,7 +329,7 @@ def _hull_pressure_integral(h0: float, m1: float, m2: float, s0_over_d: float, c
         m3 = 1 - m1 - m2,  m4 = H0 - m1
         m5 = [0.414 H0 + 0.0651 m1^2 - (0.382 H0 + 0.0106) m1] / [(H0 - 0.215 m1)(1 - 0.215 m1)]
         m6 = [0.414 H0 + 0.0651 m1^2 - (0.382 + 0.0106 H0) m1] / [(H0 - 0.215 m1)(1 - 0.215 m1)]
-        m7 = S0/d - pi m1 / 4,  m8 = m7 + 0.414 m1                  if S0 > pi R / 4
+        m7 = S0/d - pi m1 / 4,  m8 = m7 + 0.414 m1                  if S0 >= pi R / 4
         m7 = 0,                 m8 = 1.414 m1 (1 - cos(S0 / R))     otherwise
         A  = (m3 + m4) m8 - m7^2
         B  = m4^3 / (3 (H0 - 0.215 m1)) + (1 - m1)^2 (2 m3 - m2) / (6 (1 - 0.215 m1)) + m1 (m3 m5 + m4 m6)
@@ -337,7 +340,7 @@ def _hull_pressure_integral(h0: float, m1: float, m2: float, s0_over_d: float, c
     den = (h0 - 0.215 * m1) * (1.0 - 0.215 * m1)
     m5 = (0.414 * h0 + 0.0651 * m1**2 - (0.382 * h0 + 0.0106) * m1) / den
     m6 = (0.414 * h0 + 0.0651 * m1**2 - (0.382 + 0.0106 * h0) * m1) / den
-    if s0_over_d > 0.25 * math.pi * m1:
+    if s0_over_d >= 0.25 * math.pi * m1:  # (the two branches meet at S0 = pi R / 4)
         m7 = s0_over_d - 0.25 * math.pi * m1
         m8 = m7 + 0.414 * m1
     else:  # S0 ends on the bilge arc (m1 > 0 here)
@@ -499,5 +502,5 @@ def ikeda_roll_damping(
         omega=read_only(w), friction=read_only(friction), eddy=read_only(eddy), lift=read_only(lift),
         bilge_keel_normal=read_only(normal), bilge_keel_pressure=read_only(pressure),
         bilge_keel=read_only(keel), total=read_only(friction + eddy + lift + keel),
-        roll_amplitude=phi_a, speed=ship.speed, outside_validity=bool(notes), validity_notes=tuple(notes),
+        roll_amplitude=phi_a, bilge_radius=radius, speed=ship.speed, outside_validity=bool(notes), validity_notes=tuple(notes),
     )
