@@ -1,9 +1,10 @@
 """Viscous roll damping (hullblend.seakeeping.roll_damping): Ikeda's components and a fraction of critical.
 
 References: the S175 values of C.-J. Soder's Matlab Ikeda implementation (hull lift per speed, bilge-keel
-normal force), stored in tests/data/seakeeping_roll_damping_s175_soder_matlab.csv with their source; Kato's
-friction formula, Ikeda's speed factors and the non-dimensional form, by hand (Himeno 1981; ITTC 2011
-7.5-02-07-04.5).
+normal force), stored in tests/data/seakeeping_roll_damping_s175_soder_matlab.csv with their source;
+Kawahara, Maekawa & Ikeda's (2009) regression of Ikeda's bilge-keel damping at their base ship; a numerical
+quadrature of Ikeda's assumed bilge-keel hull pressure; Kato's friction formula, Ikeda's speed factors and
+the non-dimensional form, by hand (Himeno 1981; ITTC 2011 7.5-02-07-04.5).
 """
 
 from __future__ import annotations
@@ -205,6 +206,29 @@ def test_bilge_keel_hull_pressure_is_the_quadrature_of_ikedas_pressure_distribut
     expected = 4 / (3 * math.pi) * RHO * r_b**2 * d**2 * OMEGA * phi * f**2 * 75.0 * integral
     np.testing.assert_allclose(res.bilge_keel_pressure, expected, rtol=1e-3)
     assert res.bilge_radius == radius
+
+
+def _kawahara_bilge_keel_hat(cb, cm, og_d, b_d, bbk_b, lbk_l, phi_deg, omega_hat):
+    """Kawahara, Maekawa & Ikeda's (2009) regression of Ikeda's bilge-keel damping, B_BK_hat (phi in degrees)."""
+    f1 = (-0.3651 * cb + 0.3907) * (b_d - 2.83) ** 2 - 2.21 * cb + 2.632
+    f2 = 0.00255 * phi_deg**2 + 0.122 * phi_deg + 0.4794
+    f3 = (-0.8913 * bbk_b**2 - 0.0733 * bbk_b) * lbk_l**2 + (5.2857 * bbk_b**2 - 0.01185 * bbk_b + 0.00189) * lbk_l
+    b1 = (5.0 * bbk_b + 0.3 * b_d - 0.2 * lbk_l + 0.00125 * phi_deg**2 - 0.0425 * phi_deg - 1.86) * og_d
+    b2 = -15.0 * bbk_b + 1.2 * cb - 0.1 * b_d - 0.0657 * og_d**2 + 0.0586 * og_d + 1.6164
+    return f1 * f2 * f3 * np.exp(b1 + b2 * cm ** (2.5 * og_d + 15.75)) * omega_hat
+
+
+def test_bilge_keel_agrees_with_kawaharas_regression_at_their_base_ship():
+    """Their base ship (b_BK/B 0.025, l_BK/L 0.2, phi_a 10 deg): ours (midship section, R from C_M) within 10 %.
+
+    Kawahara et al. fitted Ikeda's sectional program; we apply the midship section over the keel length
+    with the bilge radius of a round-bilge rectangle of the same C_M. Measured: +6.6 %.
+    """
+    phi = 10.0
+    res = damping(roll_amplitude=math.radians(phi), bilge_keel_length=60.0, bilge_keel_breadth=1.25)
+    hat = res.non_dimensional(RHO * 300.0 * 50.0 * 12.5 * 0.65, 50.0, G)["bilge_keel"]
+    ref = _kawahara_bilge_keel_hat(0.65, 0.98, -0.2, 4.0, 0.025, 0.2, phi, OMEGA * math.sqrt(50.0 / (2 * G)))
+    np.testing.assert_allclose(hat, ref, rtol=0.10)
 
 
 def test_bilge_keel_normal_force_is_affine_in_amplitude_and_linear_in_length():

@@ -9,7 +9,7 @@ of Michigan report 239, and by the ITTC Recommended Procedure 7.5-02-07-04.5,
 "Numerical estimation of roll damping", 2011, section 2.2). This module gives
 the components *other than* the wave damping, which the strip theory provides:
 
-friction     Kato's formula (Kato 1958, with his turbulent-flow factor as in Himeno 1981
+friction     Kato's formula (Kato 1958, J. SNAJ 102, with his turbulent-flow factor as in Himeno 1981
              and ITTC 2011 section 2.2.3) and Ikeda's forward-speed factor (1 + 4.1 U / (omega L))
 eddy         the zero-speed eddy-making coefficient C_R of Ikeda (1978) in the regression of
              Kawahara, Maekawa & Ikeda (2009, "A simple prediction formula of roll damping of
@@ -27,8 +27,10 @@ centre of gravity, at the roll amplitude phi_a): a quadratic moment
 ``B2 |phi'| phi'`` dissipates per cycle what ``(8 / (3 pi)) omega phi_a B2 phi'`` does
 (ITTC 2011 section 3.2), and that factor is already inside Ikeda's formulas
 (the 4/(3 pi) and 8/(3 pi) below). The eddy part is exactly proportional to
-phi_a; the bilge-keel parts are affine in phi_a (their drag coefficient falls as
-the Keulegan-Carpenter number grows); friction and lift barely depend on it.
+phi_a; the bilge-keel normal force is affine in phi_a (its drag coefficient
+22.5 / KC + 2.4 falls as the Keulegan-Carpenter number KC grows) and the hull
+pressure nearly so; friction depends on phi_a only through Kato's turbulent
+factor, lift not at all.
 
 Signs: OG is the distance from the still waterline O down to the roll axis G
 (Ikeda's convention, positive downward): ``OG = draft - kg``.
@@ -174,8 +176,9 @@ def critical_roll_damping(fraction: np.ndarray | float, inertia_plus_added: np.n
                           restoring: np.ndarray | float) -> np.ndarray:
     """Roll damping as a fraction of critical: B44 = 2 zeta sqrt((I44 + A44) C44), for any hull.
 
-    The damping ratio zeta of the roll oscillator ``(I44 + A44) phi'' + B44 phi' + C44 phi = M``
-    (ITTC 2011 section 3.3). Arguments broadcast against each other (e.g. A44 per frequency).
+    zeta is the damping ratio of the linear roll oscillator ``(I44 + A44) phi'' + B44 phi' + C44 phi = M``
+    (its relation to the decay coefficients: ITTC 2011 section 3.3). Arguments broadcast against each
+    other (e.g. A44 per frequency).
 
     Parameters
     ----------
