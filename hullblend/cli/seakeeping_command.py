@@ -65,6 +65,14 @@ def register(sub: argparse._SubParsersAction, common: argparse.ArgumentParser) -
                    help="yaw radius of gyration / L (default --kyy)")
     p.add_argument("--roll-damping", type=float, default=None, metavar="FRACTION",
                    help="roll damping added to the potential damping, fraction of critical (any hull)")
+    p.add_argument("--viscous-roll", dest="viscous_roll", action="store_true", default=None,
+                   help="add Ikeda's viscous roll damping (default for a monohull; Ikeda is for monohulls)")
+    p.add_argument("--no-viscous-roll", dest="viscous_roll", action="store_false",
+                   help="potential roll damping only (plus --roll-damping)")
+    p.add_argument("--roll-amplitude", type=positive_float("--roll-amplitude", 45.0, " deg"), default=10.0,
+                   metavar="DEG", help="roll amplitude at which the viscous damping is linearised, deg (10)")
+    p.add_argument("--bilge-keel", default=None, metavar="LENGTH,BREADTH",
+                   help="each of the two bilge keels, m (Ikeda's bilge-keel damping)")
     p.add_argument("--allow-negative-gm", action="store_true",
                    help="accept GM_T <= 0 (roll flagged) instead of refusing it")
     lat = p.add_mutually_exclusive_group()
@@ -135,6 +143,19 @@ def _kxx(text: str) -> tuple[float, float | None]:
     return (0.4, value) if absolute else (value, None)
 
 
+def _bilge_keel(text: str | None) -> tuple[float, float] | None:
+    """``--bilge-keel LENGTH,BREADTH`` (m)."""
+    if text is None:
+        return None
+    try:
+        vals = tuple(float(v) for v in text.split(","))
+    except ValueError:
+        vals = ()
+    if len(vals) != 2 or not all(math.isfinite(v) and 0 < v < 1e4 for v in vals):
+        raise HullInputError(f"--bilge-keel '{text}': expected LENGTH,BREADTH in m, both > 0")
+    return vals
+
+
 def _points(items: list[str] | None) -> list[tuple[float, float, float]]:
     """``--point X,Y,Z`` values (hull frame, m)."""
     out = []
@@ -182,6 +203,8 @@ def _run(args: argparse.Namespace) -> int:
         n_segments=args.segments, lid=not args.no_lid, transom_terms=args.transom_terms,
         supplemental_damping=args.damping, rho=args.rho, g=args.g, kxx=kxx, kxx_m=kxx_m, kzz=args.kzz,
         lateral=args.lateral, roll_damping=args.roll_damping, allow_negative_gm=args.allow_negative_gm,
+        viscous_roll_damping=args.viscous_roll, roll_amplitude_deg=args.roll_amplitude,
+        bilge_keel=_bilge_keel(args.bilge_keel),
     )
     stats = lateral = None
     if sea is not None:
@@ -239,7 +262,8 @@ def _sweep(args: argparse.Namespace, hull, freq, interaction: str, kxx: float, k
         interaction=interaction, n_sections=args.sections, n_segments=args.segments, lid=not args.no_lid,
         transom_terms=args.transom_terms, supplemental_damping=args.damping, rho=args.rho, g=args.g, kxx=kxx,
         kxx_m=kxx_m, kzz=args.kzz, lateral=True, roll_damping=args.roll_damping,
-        allow_negative_gm=args.allow_negative_gm,
+        allow_negative_gm=args.allow_negative_gm, viscous_roll_damping=args.viscous_roll,
+        roll_amplitude_deg=args.roll_amplitude, bilge_keel=_bilge_keel(args.bilge_keel),
     )
     rows = []
     for h, r in zip(headings, resps):
@@ -312,6 +336,15 @@ def _print_lateral(r) -> None:
         flag = "  *" if r.lateral_flagged[i] else ""
         print(f"{r.freq_nd[i]:12.4g} {sway[i]:8.4g} {ph2[i]:8.1f} {roll[i]:8.4g} {ph4[i]:8.1f} {yaw[i]:8.4g} "
               f"{ph6[i]:8.1f}{flag}")
+    c, i = r.coefficients, int(np.argmax(roll))
+    total, potential = float(c["B44"][i]), float(c["B44_potential"][i])
+    viscous = float(c["B44_viscous"][i]) if "B44_viscous" in c else 0.0
+    def share(v: float) -> float:
+        return 100.0 * v / total if total > 0 else 0.0
+
+    print(f"  roll damping at the roll peak (w0*sqrt(L/g) {r.freq_nd[i]:.3g}): B44 {total:.4g} N m s/rad = "
+          f"potential {share(potential):.0f} % + viscous (Ikeda) {share(viscous):.0f} % + "
+          f"fraction of critical {share(total - potential - viscous):.0f} %")
 
 
 def _print_point(r, pt: dict) -> None:

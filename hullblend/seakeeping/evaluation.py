@@ -92,6 +92,9 @@ def seakeeping(
     lateral: bool | None = None,
     roll_damping: float | None = None,
     allow_negative_gm: bool = False,
+    viscous_roll_damping: bool | None = None,
+    roll_amplitude_deg: float = 10.0,
+    bilge_keel: tuple[float, float] | None = None,
 ) -> MotionResponse:
     """Heave, pitch, and sway, roll and yaw RAOs of a monohull or catamaran by STF strip theory with forward speed.
 
@@ -140,6 +143,14 @@ def seakeeping(
         Roll damping added to the potential B44, as a fraction of critical (any hull).
     allow_negative_gm : bool
         Accept a KG that makes GM_T <= 0 (the roll is then flagged at every frequency) instead of refusing it.
+    viscous_roll_damping : bool, optional
+        Add Ikeda's viscous roll damping (friction, eddy, lift, bilge keel; :mod:`.roll_damping`) to B44;
+        default: for a monohull (potential roll damping alone is far too small), not for a catamaran
+        (Ikeda's method is for monohulls: give ``roll_damping`` there).
+    roll_amplitude_deg : float
+        The roll amplitude at which the viscous damping is linearised, deg.
+    bilge_keel : (length, breadth), optional
+        Each of the two bilge keels, m (viscous roll damping).
 
     Returns
     -------
@@ -156,7 +167,8 @@ def seakeeping(
         hull, fn, (heading_deg,), s_over_l=s_over_l, freq_nd=freq_nd, kyy=kyy, lcg=lcg, kg=kg,
         interaction=interaction, n_sections=n_sections, n_segments=n_segments, lid=lid, transom_terms=transom_terms,
         supplemental_damping=supplemental_damping, rho=rho, g=g, kxx=kxx, kxx_m=kxx_m, kzz=kzz, lateral=lateral,
-        roll_damping=roll_damping, allow_negative_gm=allow_negative_gm, reuse="exact",
+        roll_damping=roll_damping, allow_negative_gm=allow_negative_gm, viscous_roll_damping=viscous_roll_damping,
+        roll_amplitude_deg=roll_amplitude_deg, bilge_keel=bilge_keel, reuse="exact",
     )[0]
 
 
@@ -184,6 +196,9 @@ def seakeeping_headings(
     lateral: bool | None = None,
     roll_damping: float | None = None,
     allow_negative_gm: bool = False,
+    viscous_roll_damping: bool | None = None,
+    roll_amplitude_deg: float = 10.0,
+    bilge_keel: tuple[float, float] | None = None,
     reuse: str = "interpolate",
 ) -> tuple[MotionResponse, ...]:
     """The motions of one vessel at several headings, the section solutions shared between them.
@@ -202,7 +217,8 @@ def seakeeping_headings(
     Parameters
     ----------
     hull, fn, s_over_l, freq_nd, kyy, lcg, kg, interaction, n_sections, n_segments, lid, transom_terms,
-    supplemental_damping, rho, g, kxx, kxx_m, kzz, lateral, roll_damping, allow_negative_gm
+    supplemental_damping, rho, g, kxx, kxx_m, kzz, lateral, roll_damping, allow_negative_gm,
+    viscous_roll_damping, roll_amplitude_deg, bilge_keel
         As :func:`seakeeping` (``lateral`` None: solved when any heading is oblique).
     headings_deg : sequence of float
         Wave headings, deg, each in [0, 360).
@@ -223,6 +239,7 @@ def seakeeping_headings(
     _check_lateral_options(kxx, kxx_m, kzz, roll_damping)
     fnd = _checked_frequencies(freq_nd)
     vessel = _vessel(hull, s_over_l, kyy, lcg, kg, n_sections, n_segments, rho, kxx=kxx, kxx_m=kxx_m, kzz=kzz)
+    viscous = _viscous_roll_options(vessel, viscous_roll_damping, roll_amplitude_deg, bilge_keel)
     length = vessel.hydrostatics.length_wl
     freqs = [encounter_frequencies(fnd, length, fn * math.sqrt(g * length), h, g) for h in headings]
     if lateral is None:
@@ -236,6 +253,8 @@ def seakeeping_headings(
         "n_sections": n_sections, "n_segments": n_segments, "lid": bool(lid), "transom_terms": bool(transom_terms),
         "supplemental_damping": supplemental_damping, "roll_damping": roll_damping, "lateral": bool(lateral),
         "section_reuse": "interpolated" if interpolate else "exact", "rho": rho, "g": g, **_METHOD,
+        "viscous_roll_damping": None if viscous is None else (
+            f"Ikeda (friction, eddy, lift, bilge keel) at a roll amplitude of {roll_amplitude_deg:g} deg"),
     }
     out = []
     for freq in freqs:
@@ -246,10 +265,15 @@ def seakeeping_headings(
         )
         lateral_result = None
         if lateral:
+            ikeda = None if viscous is None else _ikeda(vessel, freq, viscous, rho, g)
             lateral_result = _check_gm(lateral_motions(
                 vessel, lateral_sections(hyd, vessel, freq, rho=rho, g=g), freq, transom_terms=transom_terms,
-                roll_damping_fraction=roll_damping, rho=rho, g=g,
+                roll_damping_fraction=roll_damping, viscous_roll_damping=None if ikeda is None else ikeda.total,
+                rho=rho, g=g,
             ), vessel, allow_negative_gm)
+            if ikeda is not None:
+                lateral_result.coefficients["B44_viscous"] = np.asarray(ikeda.total)
+                settings["viscous_roll_validity"] = list(ikeda.validity_notes)
         used, jumps = schemes_used(hyd, vessel)
         out.append(_response(vessel, freq, motions, fn=fn, s_over_l=s_over_l, interaction=interaction, kyy=kyy,
                              g=g, settings=settings, used=used, jumps=jumps, lateral=lateral_result))
@@ -336,6 +360,45 @@ def _check_lateral_options(kxx: float, kxx_m: float | None, kzz: float | None, r
         check_number(kzz, "kzz", minimum=0.0, strict=True)
     if roll_damping is not None:
         check_number(roll_damping, "roll_damping", minimum=0.0)
+
+
+def _viscous_roll_options(
+    vessel: Vessel, viscous: bool | None, amplitude_deg: float, bilge_keel: tuple[float, float] | None
+) -> dict | None:
+    """The options of Ikeda's viscous roll damping, or None when it is not added (default: monohulls only)."""
+    if viscous is None:
+        viscous = vessel.separation is None
+    if not viscous:
+        return None
+    if vessel.separation is not None:
+        raise HullInputError("viscous_roll_damping: Ikeda's method is for monohulls; give a catamaran a fraction of "
+                             "critical roll damping (roll_damping) instead", parameter="viscous_roll_damping")
+    check_number(amplitude_deg, "roll_amplitude_deg", minimum=0.0, maximum=45.0, strict=True)
+    keel = (0.0, 0.0) if bilge_keel is None else tuple(float(v) for v in bilge_keel)
+    if len(keel) != 2:
+        raise HullInputError("bilge_keel: give (length, breadth) in m", parameter="bilge_keel")
+    return {"roll_amplitude": math.radians(amplitude_deg), "bilge_keel_length": keel[0],
+            "bilge_keel_breadth": keel[1]}
+
+
+def _ikeda(vessel: Vessel, freq: EncounterFrequencies, options: dict, rho: float, g: float):
+    """Ikeda's viscous roll damping of the monohull at the encounter frequencies (:mod:`.roll_damping`).
+
+    C_M from the largest strip section (the hydrostatics of an evaluation skip the section scan).
+    """
+    from .roll_damping import ikeda_roll_damping
+
+    hs, sections = vessel.hydrostatics, vessel.sections
+    cm = min(float(np.max(np.asarray(sections.area))) / (hs.beam_wl * hs.draft), 1.0)
+    result = ikeda_roll_damping(
+        length=hs.length_wl, beam=hs.beam_wl, draft=hs.draft, block_coefficient=min(hs.cb, 1.0),
+        midship_coefficient=cm, kg=vessel.body.kg, speed=freq.speed, omega=freq.omega_solve, rho=rho, g=g,
+        **options,
+    )
+    if result.outside_validity:
+        log.info("hull '%s': Ikeda's roll damping outside its range: %s", vessel.hull.name,
+                 "; ".join(result.validity_notes))
+    return result
 
 
 def _check_gm(lateral: LateralMotions, vessel: Vessel, allow_negative: bool) -> LateralMotions:

@@ -36,8 +36,9 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .condition import EncounterFrequencies, Vessel
-from .equations import solve_heave_pitch, supplemental_damping
+from .equations import solve_heave_pitch
 from .excitation import exciting_force, mode_excitation, outward_normals
+from .roll_damping import critical_roll_damping
 from .strip import coefficient_table, lateral_levers, one_way_lever, radiation_matrix, transom_section
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -154,7 +155,7 @@ def extra_roll_damping(
     """Roll damping beyond potential flow added to B44, kg m^2/s per frequency.
 
     A fraction ``zeta`` of critical, ``2 zeta sqrt((I44 + A44) C44)`` (Pien & Lee's supplemental
-    damping, :func:`~.equations.supplemental_damping`), plus a viscous estimate when given
+    damping; :func:`~.roll_damping.critical_roll_damping`), plus a viscous estimate when given
     (:mod:`.roll_damping`, Ikeda's components for a monohull).
 
     Parameters
@@ -174,8 +175,8 @@ def extra_roll_damping(
     -------
     ndarray, shape (n_freq,)
     """
-    extra = supplemental_damping(fraction, np.array([[roll_inertia]]), np.asarray(a44)[:, None],
-                                 np.array([[c44]]))[:, 0, 0]
+    extra = np.zeros(np.shape(a44)) if not fraction or c44 <= 0 else critical_roll_damping(
+        fraction, roll_inertia + np.asarray(a44, float), c44)
     return extra if viscous is None else extra + np.asarray(viscous, float)
 
 
