@@ -203,3 +203,18 @@ def test_wigley_catamaran_schemes_vs_van_t_veer_siregar(wigley):
             for key in ("A33", "B33"):
                 a0 = r["none"].coefficients[key]
                 np.testing.assert_allclose(r["auto"].coefficients[key][high], a0[high], atol=1e-3 * np.abs(a0).max())
+
+
+def test_a_bulb_hulls_own_steps_are_no_scheme_boundary(tmp_path):
+    """A bulb blend (bulb-wide 1.92 + bulb-deep 1.70 on chine-transom, the default study's corner) at Fn 0.5,
+    S/L 0.3, auto: its bulb and neck sections differ by more than half the largest sectional heave
+    coefficient under every scheme. The scheme-step flag measures the step of what the interaction adds
+    (q - q_S0), so those low frequencies (0.55-0.91, S2 and S3 sections side by side) are not flagged;
+    measured on q itself they were 4 flagged frequencies. A true boundary still flags (the test above)."""
+    from hullblend.blending import blend
+    from hullblend.parents import load_parent
+
+    parents = [load_parent(n) for n in ("chine-transom", "bulb-wide", "bulb-deep")]
+    hull = blend(parents, [1 - 1.923314 - 1.699289, 1.923314, 1.699289], fix="length-displacement")
+    r = seakeeping(hull, 0.5, s_over_l=0.3, interaction="auto")
+    assert not np.any(r.interaction_flagged)

@@ -135,6 +135,10 @@ class SectionHydrodynamics(SectionCoefficients):
         integrals take its lever there, :func:`hullblend.seakeeping.strip.radiation_matrix`).
     origin_x : ndarray, shape (n_sec, n_freq), or None
         x of the twin's section whose wave reaches each section (NaN where none does), m.
+    s0_added_mass, s0_damping : ndarray, shape (n_sec, n_freq, n_modes, n_modes), or None
+        ``"one-way"`` and ``"auto"``: the sections' S0 coefficients (each demihull alone), NaN at the
+        frequencies where S0 was not solved: the reference against which a step between neighbouring
+        sections is told apart from the hull's own (:func:`hullblend.seakeeping.evaluation.schemes_used`).
     """
 
     separation: float | None = None
@@ -143,6 +147,8 @@ class SectionHydrodynamics(SectionCoefficients):
     one_way_added_mass: np.ndarray | None = None
     one_way_damping: np.ndarray | None = None
     origin_x: np.ndarray | None = None
+    s0_added_mass: np.ndarray | None = None
+    s0_damping: np.ndarray | None = None
 
 
 @dataclass(frozen=True)

@@ -217,6 +217,7 @@ def section_hydrodynamics(
             arrays = parts["one-way"]
             w3 = np.isfinite(src).astype(float)
             one_way = _one_way_part(parts, w3, sections, src)
+            one_way.update(_s0_reference(parts))
         else:
             sw = weights if weights is not None else choose_schemes(om[0], speed, separation, sections,
                                                                     kinematics=kinematics, g=g)
@@ -227,6 +228,7 @@ def section_hydrodynamics(
             parts = _auto_parts(sections, om, stack, sw.source_index.T, kw, ow)
             one_way = _one_way_part(parts, stack[1], sections, sw.source_index.T)  # before S0's bulb refinement
             arrays = blend_schemes(_refined(sections, om, parts, kw), stack)
+            one_way.update(_s0_reference(parts))
     return SectionHydrodynamics(omega=np.array(om), modes=modes,
                                 separation=None if separation is None else float(separation),
                                 interaction=scheme, scheme_weights=stack, **arrays, **one_way)
@@ -249,6 +251,15 @@ def _one_way_part(parts: dict[str, dict], w3: np.ndarray, sections: StripSection
     origin = np.where(ok, np.interp(np.where(ok, source_index, 0.0), np.arange(x.size, dtype=float), x), np.nan)
     return {"one_way_added_mass": w * (s3["added_mass"] - s0["added_mass"]),
             "one_way_damping": w * (s3["damping"] - s0["damping"]), "origin_x": origin}
+
+
+def _s0_reference(parts: dict[str, dict]) -> dict[str, np.ndarray]:
+    """The S0 coefficients where they were solved (NaN at the other frequencies), as the step reference."""
+    if "none" not in parts:
+        return {}
+    s0 = parts["none"]
+    solved = np.any(s0["added_mass"] != 0.0, axis=(0, 2, 3))  # a wetted section's S0 added mass is never 0
+    return {f"s0_{k}": np.where(solved[None, :, None, None], s0[k], np.nan) for k in ("added_mass", "damping")}
 
 
 def _refined(sections: StripSections, om: np.ndarray, parts: dict[str, dict], kw: dict) -> dict[str, dict]:

@@ -306,7 +306,8 @@ def hydrodynamics_at(hyd: SectionHydrodynamics, omega: np.ndarray, interpolate: 
             hyd, omega=pick(hyd.omega), added_mass=pick(hyd.added_mass), damping=pick(hyd.damping),
             potential=pick(hyd.potential), far_field=pick(hyd.far_field), flagged=pick(hyd.flagged),
             scheme_weights=pick(hyd.scheme_weights, 2), one_way_added_mass=pick(hyd.one_way_added_mass),
-            one_way_damping=pick(hyd.one_way_damping), origin_x=pick(hyd.origin_x))
+            one_way_damping=pick(hyd.one_way_damping), origin_x=pick(hyd.origin_x),
+            s0_added_mass=pick(hyd.s0_added_mass), s0_damping=pick(hyd.s0_damping))
     from scipy.interpolate import CubicSpline
 
     spline = lambda a, axis=1: None if a is None else CubicSpline(grid, a, axis=axis)(target)  # noqa: E731
@@ -318,7 +319,8 @@ def hydrodynamics_at(hyd: SectionHydrodynamics, omega: np.ndarray, interpolate: 
         far_field=spline(hyd.far_field), flagged=flags[:, hi - 1] | flags[:, hi],
         scheme_weights=None if hyd.scheme_weights is None else np.clip(spline(hyd.scheme_weights, 2), 0.0, 1.0),
         one_way_added_mass=spline(hyd.one_way_added_mass), one_way_damping=spline(hyd.one_way_damping),
-        origin_x=None if hyd.origin_x is None else _nearest_origin(grid, hyd.origin_x, target))
+        origin_x=None if hyd.origin_x is None else _nearest_origin(grid, hyd.origin_x, target),
+        s0_added_mass=spline(hyd.s0_added_mass), s0_damping=spline(hyd.s0_damping))
 
 
 def _nearest_origin(grid: np.ndarray, origin_x: np.ndarray, target: np.ndarray) -> np.ndarray:
@@ -465,6 +467,12 @@ def _section_hydrodynamics(
 def schemes_used(hyd: SectionHydrodynamics, vessel: Vessel) -> tuple[tuple[str, ...], np.ndarray]:
     """The scheme used per frequency and the scheme-flagged frequencies (module docstring).
 
+    The step between two neighbouring sections is measured on the part of the blended coefficient that
+    the twin interaction adds, ``q - q_S0``, where the sections' S0 coefficients were solved at that
+    frequency (``one-way`` and ``auto``): a hull whose own sections change fast (a bulb and its neck)
+    has steps in ``q`` under every scheme, and they are no scheme boundary. Elsewhere (``2d``) the step
+    of ``q`` itself counts.
+
     Returns
     -------
     used : tuple of str, one per frequency
@@ -482,11 +490,15 @@ def schemes_used(hyd: SectionHydrodynamics, vessel: Vessel) -> tuple[tuple[str, 
                  for f, k in enumerate(np.argmax(mean, axis=0))) if hyd.interaction == "auto" else ("2d",) * F
     j = list(hyd.modes).index("heave")
     q = np.abs(hyd.added_mass[:, :, j, j] + hyd.damping[:, :, j, j] / hyd.omega)  # (n_sec, n_freq)
+    added = q
+    if hyd.s0_added_mass is not None:
+        q0 = np.abs(hyd.s0_added_mass[:, :, j, j] + hyd.s0_damping[:, :, j, j] / hyd.omega)
+        added = np.where(np.isfinite(q0), q - q0, q)
     dom = np.argmax(w, axis=0)
     pair = wet[1:] & wet[:-1]
     two_way = (w[0, 1:] > 0) | (w[0, :-1] > 0)
     change = ((dom[1:] != dom[:-1]) | two_way) & pair[:, None]
-    step = np.abs(np.diff(q, axis=0)) > SCHEME_JUMP * np.maximum(q.max(axis=0), 1e-300)
+    step = np.abs(np.diff(added, axis=0)) > SCHEME_JUMP * np.maximum(q.max(axis=0), 1e-300)
     return used, np.any(change & step, axis=0)
 
 
