@@ -119,3 +119,21 @@ def test_hull_with_no_wetted_section_exits_2(capsys, tmp_path):
     assert main(["seakeeping", str(path), "--fn", "0.2"] + FAST[:4]) == 2
     err = capsys.readouterr().err
     assert "waterline" in err and err.count("\n") == 1
+
+
+def test_sea_prints_the_slam_points(capsys):
+    """Issue 14: the default stations' slam points are the keel (x, keel y, keel z in the hull frame) in the
+    table and in ``--json`` (``keel_y``, ``keel_z``); the bow of chine-transom, whose stem meets the
+    waterline there, has no slam count ('-', null) instead of one at zero draft."""
+    argv = ["seakeeping", "chine-transom", "--fn", "0.5", "--sea", "1.5,6", "--sections", "8", "--segments", "6",
+            "--freq-nd", "0.5:4:8"]
+    d = _json(capsys, argv + ["--json"])
+    bow, ochi, _ = d["sea"]["positions"]
+    assert bow["keel_z"] == pytest.approx(0.658) and bow["slams_per_hour"] is None
+    assert ochi["keel_y"] == 0.0 and 0.05 < ochi["keel_z"] < 0.15 and ochi["slams_per_hour"] > 0
+    assert ochi["draft"] == pytest.approx(0.658 - ochi["keel_z"])
+    assert main(argv) == 0
+    lines = capsys.readouterr().out.splitlines()
+    head = next(i for i, s in enumerate(lines) if "keel z m" in s)
+    assert "keel y m" in lines[head] and lines[head + 1].split()[-1] == "-"
+    assert lines[head + 2].split()[2] == f"{ochi['keel_z']:.4g}"

@@ -263,3 +263,56 @@ def test_sea_statistics_of_a_contouring_hull():
     assert 0.0 <= bow.msi_percent <= 100.0
     d = st.to_dict()
     assert d["spectrum"] == "bretschneider" and len(d["positions"]) == 2
+
+
+# ------------------------------------------------------- where slams are counted
+def _fixed_hull_response(length: float, x_fwd: float, lcg: float, draft: float):
+    """A hull that does not move (heave and pitch 0): the relative motion is the incident wave."""
+    from hullblend.seakeeping import MotionResponse
+
+    w = np.linspace(0.3, 4.0, 200)
+    zero = np.zeros_like(w)
+    return MotionResponse(
+        omega=w, omega_e=w, freq_nd=w * math.sqrt(length / GRAVITY), heave_rao=zero, pitch_rao=zero,
+        heave_phase_deg=zero, pitch_phase_deg=zero, heave_acc_nd=zero, pitch_acc_nd=zero,
+        heave_complex=zero + 0j, pitch_complex=zero + 0j, coefficients={}, flagged=np.zeros(w.size, bool),
+        length=length, speed=0.0, fn=0.0, heading_deg=180.0, s_over_l=None, separation=None, interaction="none",
+        lcg=lcg, kg=1.0, zg=1.0, kyy=0.25, mass=1.0, inertia=1.0, draft=draft, x_aft=x_fwd - length,
+        x_fwd=x_fwd, settings={"g": GRAVITY},
+    )
+
+
+def test_slams_are_counted_at_the_keel_of_each_station():
+    """Chine-transom (deadrise, keel rising 0 -> 0.15 m towards the bow, stem meeting the waterline at the
+    forward end): the default stations' slam points are the keel (z of the keel line at x, y = 0), the slam
+    level is the keel's depth below the waterline, and the bow, where the stem is at the waterline (zero
+    draft), has no slam count (it had 1710 per hour in Hs 1.5 m, Tp 6 s)."""
+    from hullblend.parents import load_parent
+
+    hull = load_parent("chine-transom")
+    keel = hull.points[:, hull.keel_index, :]
+    resp = _fixed_hull_response(18.5, 18.5, 13.0, hull.draft)
+    st = sea_statistics(resp, SeaState(1.5, 6.0), hull=hull)
+    bow, ochi, cg = st.positions
+    assert (bow.x, ochi.x, cg.x) == pytest.approx((18.5, 18.5 - 0.15 * 18.5, 13.0))
+    assert bow.keel_z == pytest.approx(hull.waterline_z) and bow.draft == pytest.approx(0.0, abs=1e-9)
+    assert bow.slams_per_hour is None
+    wstar = st.settings["threshold_velocity"]
+    for p in (ochi, cg):
+        assert p.keel_y == 0.0
+        assert p.keel_z == pytest.approx(np.interp(p.x, keel[:, 0], keel[:, 2]), abs=1e-9)
+        assert p.draft == pytest.approx(hull.waterline_z - p.keel_z) and p.draft < hull.draft - 0.03
+        expected = slamming_rate_per_hour(p.rms_relative_motion**2, p.rms_relative_velocity**2, p.draft, wstar)
+        assert p.slams_per_hour == pytest.approx(float(expected), rel=1e-12) and p.slams_per_hour > 0
+    d = st.to_dict()["positions"][1]
+    assert {"x", "keel_y", "keel_z", "draft", "slams_per_hour"} <= set(d)
+    # a demihull off the origin: the keel point on its own centreplane
+    moved = sea_statistics(resp, SeaState(1.5, 6.0), [12.0], hull=hull.translated(dy=0.4)).positions[0]
+    assert moved.keel_y == pytest.approx(0.4) and moved.keel_z == pytest.approx(np.interp(12.0, keel[:, 0], keel[:, 2]))
+
+
+def test_slam_level_without_a_hull_is_the_hull_draft():
+    """No hull: no keel points (None), the slam level is the response's draft."""
+    resp = _fixed_hull_response(18.5, 18.5, 8.0, 0.658)
+    p = sea_statistics(resp, SeaState(1.5, 6.0), [15.0]).positions[0]
+    assert p.keel_y is None and p.keel_z is None and p.draft == 0.658 and p.slams_per_hour > 0

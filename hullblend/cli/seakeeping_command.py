@@ -361,8 +361,12 @@ def _print_sea(s) -> None:
           f"(grid captures {100 * s.wave_m0_captured:.1f} % of the wave energy)")
     print(f"  heave RMS {s.heave_rms:.4g} m, significant {s.heave_significant:.4g} m")
     print(f"  pitch RMS {s.pitch_rms_deg:.4g} deg, significant {s.pitch_significant_deg:.4g} deg")
-    print(f"{'x m':>9} {'rms disp':>9} {'rms acc':>9} {'rms rel':>9} {'MSI %':>7} {'contacts/h':>10} {'slams/h':>9}")
+    print(f"{'x m':>9} {'keel y m':>9} {'keel z m':>9} {'rms disp':>9} {'rms acc':>9} {'rms rel':>9} {'MSI %':>7} "
+          f"{'contacts/h':>10} {'slams/h':>9}")
     for p in s.positions:
         wc = "-" if p.water_contacts_per_hour is None else f"{p.water_contacts_per_hour:.4g}"
-        print(f"{p.x:9.4g} {p.rms_displacement:9.4g} {p.rms_acceleration:9.4g} {p.rms_relative_motion:9.4g} "
-              f"{p.msi_percent:7.3g} {wc:>10} {p.slams_per_hour:9.4g}")
+        ky, kz, sl = ("-" if v is None else f"{v:.4g}" for v in (p.keel_y, p.keel_z, p.slams_per_hour))
+        print(f"{p.x:9.4g} {ky:>9} {kz:>9} {p.rms_displacement:9.4g} {p.rms_acceleration:9.4g} "
+              f"{p.rms_relative_motion:9.4g} {p.msi_percent:7.3g} {wc:>10} {sl:>9}")
+    print("  slams counted at the keel point (x, keel y, keel z: hull frame) of each station; "
+          "'-': keel not below the waterline")

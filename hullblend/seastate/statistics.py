@@ -38,6 +38,15 @@ velocity above the threshold W* at the crossing of the draft T (Ochi 1964):
 ``N = 3600 / (2 pi) sqrt(m2/m0) exp(-T^2/(2 m0) - W*^2/(2 m2))``, with Ochi's
 threshold ``W* = 0.093 sqrt(g L)`` (for a 520 ft ship 12 ft/s, scaled by
 Froude) as the default.
+
+Where a slam is counted: the keel point of each station, i.e. the lowest point
+of the hull's cut at x on the centreplane of the (demi)hull (the keel line's y),
+and T its depth below the waterline (Ochi 1964: bottom emergence at the keel).
+A station whose keel is not below the waterline (the stem at the forward end of
+the waterline) has no slam count (None). By default the stations are the bow
+(the waterline's forward end), Ochi's slamming station 0.15 L aft of it and the
+centre of gravity; their keel points are reported (hull frame: the demihull's own
+for a catamaran).
 """
 
 from __future__ import annotations
@@ -53,7 +62,7 @@ import numpy as np
 from scipy.special import erf
 
 from ..conventions import GRAVITY, TOL
-from ..geometry import Hull, cut_section
+from ..geometry import Hull, cut_contours
 from .spectra import SeaState, spectral_moments
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -66,6 +75,7 @@ __all__ = [
     "crossing_rate_per_hour",
     "slamming_rate_per_hour",
     "ochi_threshold_velocity",
+    "keel_point",
     "PositionStatistics",
     "SeaStatistics",
     "sea_statistics",
@@ -195,9 +205,15 @@ class PositionStatistics:
     (RMS, significant amplitude), the relative motion to the incident wave
     (RMS of motion and velocity), MSI (%), and the probable numbers per hour of
     cross-deck water contacts (at ``clearance``) and slams (at the local draft).
+
+    ``x``, ``keel_y``, ``keel_z`` (m, hull frame) are the point where a slam is counted: the keel at the
+    station (None when no hull was given); ``draft`` is its depth below the waterline, m.
+    ``slams_per_hour`` is None where the keel is not below the waterline.
     """
 
     x: float
+    keel_y: float | None
+    keel_z: float | None
     rms_displacement: float
     rms_velocity: float
     rms_acceleration: float
@@ -210,7 +226,7 @@ class PositionStatistics:
     draft: float
     clearance: float | None
     water_contacts_per_hour: float | None
-    slams_per_hour: float
+    slams_per_hour: float | None
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready dictionary."""
@@ -281,31 +297,75 @@ def sea_integral(response: MotionResponse, sea: SeaState, n_interp: int, g: floa
     return SeaIntegral(w_grid=w_grid, order=order, omega0=w, omega_e=we, s=s, captured=captured)
 
 
+def keel_point(hull: Hull, x: float) -> tuple[float, float] | None:
+    """The keel at station x: (y, z), m, hull frame, or None where the plane misses the hull.
+
+    The lowest point where the hull's cut at x (up to the sheer) meets the (demi)hull's centreplane,
+    the plane of its keel line (``y`` of the keel line at x: 0 for a symmetric hull). At a stem or a
+    transom the cut's centreplane points are the profile's; a cut that does not reach the centreplane
+    gives its lowest point.
+    """
+    y, z, _ = cut_contours(hull, np.array([float(x)]))[0]
+    if y.size == 0:
+        return None
+    keel = hull.points[:, hull.keel_index, :]
+    yc = float(np.interp(x, keel[:, 0], keel[:, 1]))
+    d = y - yc
+    on = np.abs(d) <= TOL.geometry.coincident * max(float(np.ptp(hull.x)), 1.0)
+    cross = np.flatnonzero(d[:-1] * d[1:] < 0)  # the contour passes the centreplane between points i, i+1
+    f = d[cross] / (d[cross] - d[cross + 1])
+    zc = np.concatenate([z[on], z[cross] + f * (z[cross + 1] - z[cross])])
+    if zc.size == 0:
+        return yc, float(z.min())
+    return yc, float(zc.min())
+
+
+@dataclass(frozen=True)
+class _Station:
+    """Where the statistics are taken: x, the keel point (y, z or None) and the slam level (local draft), m."""
+
+    x: float
+    keel_y: float | None
+    keel_z: float | None
+    draft: float
+
+
 def _stations(
     response: MotionResponse, positions: Sequence[float] | None, drafts: Sequence[float] | None, hull: Hull | None
-) -> list[tuple[float, float]]:
-    """(x, local draft) of each station: by default the bow, Ochi's station 0.15 L aft of it and the CG."""
+) -> list[_Station]:
+    """Each station's keel point and local draft: by default the bow, Ochi's station 0.15 L aft of it and the CG."""
     if positions is None:
         positions = [response.x_fwd, response.x_fwd - 0.15 * response.length, response.lcg]
-    if drafts is None and hull is not None:
-        drafts = [cut_section(hull, float(x)).depth for x in positions]
-    return [(float(x), float(drafts[i]) if drafts is not None else float(response.draft))
-            for i, x in enumerate(positions)]
+    out = []
+    for i, x in enumerate(positions):
+        kp = keel_point(hull, float(x)) if hull is not None else None
+        if drafts is not None:
+            draft = float(drafts[i])
+        elif hull is not None:
+            draft = max(hull.waterline_z - kp[1], 0.0) if kp is not None else 0.0
+        else:
+            draft = float(response.draft)
+        out.append(_Station(float(x), None if kp is None else kp[0], None if kp is None else kp[1], draft))
+    return out
 
 
 def _position_statistics(
-    response: MotionResponse, integral: SeaIntegral, x: float, draft: float, clearance: float | None,
+    response: MotionResponse, integral: SeaIntegral, station: _Station, clearance: float | None,
     threshold_velocity: float, g: float,
 ) -> PositionStatistics:
-    """Absolute and relative vertical motion at station x, its MSI, water contacts and slams (module docstring)."""
+    """Absolute and relative vertical motion at a station, its MSI, water contacts and slams (module docstring)."""
+    x, draft = station.x, station.draft
     disp, _, _ = response.vertical_motion(x)
     ma = integral.moments(np.abs(disp) ** 2)
     mr = integral.moments(np.abs(response.relative_motion(x)) ** 2)
     a_mean = math.sqrt(2.0 / math.pi) * math.sqrt(ma[4])
     f_msi = math.sqrt(ma[4] / ma[2]) if ma[2] > 0 else 0.0
     msi = float(motion_sickness_incidence(a_mean, f_msi, g)) if f_msi > 0 else 0.0
+    submerged = draft > TOL.geometry.coincident * max(response.length, 1.0)
     return PositionStatistics(
         x=x,
+        keel_y=station.keel_y,
+        keel_z=station.keel_z,
         rms_displacement=math.sqrt(ma[0]),
         rms_velocity=math.sqrt(ma[2]),
         rms_acceleration=math.sqrt(ma[4]),
@@ -318,7 +378,7 @@ def _position_statistics(
         draft=draft,
         clearance=clearance,
         water_contacts_per_hour=None if clearance is None else float(crossing_rate_per_hour(mr[0], mr[2], clearance)),
-        slams_per_hour=float(slamming_rate_per_hour(mr[0], mr[2], draft, threshold_velocity)),
+        slams_per_hour=float(slamming_rate_per_hour(mr[0], mr[2], draft, threshold_velocity)) if submerged else None,
     )
 
 
@@ -351,13 +411,15 @@ def sea_statistics(
         The irregular sea.
     positions : sequence of float, optional
         Stations x (hull frame, m) for local motions; default: the bow (x_fwd), Ochi's (1964) slamming
-        station 0.15 L aft of it, and the CG.
+        station 0.15 L aft of it, and the CG. Slams are counted at the keel point of each station
+        (:func:`keel_point`).
     clearance : float, optional
         Cross-deck clearance above the calm water, m, for water contacts.
     drafts : sequence of float, optional
-        Local draft at each position, m, for slamming (default: cut from ``hull`` if given, else the hull draft).
+        Local draft at each position, m, for slamming (default: the depth of the keel point below the
+        waterline if ``hull`` is given, else the hull draft).
     hull : Hull, optional
-        The hull the response belongs to, for the local drafts.
+        The hull (the demihull of a catamaran) the response belongs to, for the keel points and local drafts.
     threshold_velocity : float, optional
         Slamming threshold velocity W*, m/s (default Ochi's 0.093 sqrt(g L)).
     n_interp : int
@@ -384,6 +446,6 @@ def sea_statistics(
         heave_acc_rms=math.sqrt(mh[4]),
         pitch_acc_rms_deg=math.degrees(math.sqrt(mp[4])),
         wave_m0_captured=integral.captured,
-        positions=tuple(_position_statistics(response, integral, x, t, clearance, wstar, gg) for x, t in stations),
+        positions=tuple(_position_statistics(response, integral, st, clearance, wstar, gg) for st in stations),
         settings={"threshold_velocity": wstar, "n_interp": n_interp, "msi_version": "A (rad/s, mean |a|)"},
     )
