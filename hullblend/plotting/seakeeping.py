@@ -8,7 +8,7 @@ catamaran whose twin-interaction scheme (``interaction_used``) changes along the
 frequency axis, a dotted vertical line marks each change, labelled with the
 scheme that follows; frequencies where the scheme changes between neighbouring
 sections with a step in the sectional coefficients (``interaction_flagged``) get
-a cross.
+a cross. The legend (first panel) names the curves and every kind of mark drawn.
 """
 
 from __future__ import annotations
@@ -68,23 +68,48 @@ def response_figure(responses: MotionResponse | Sequence[MotionResponse], labels
         ax.grid(True, alpha=0.3)
     for ax in axes[1]:
         ax.set_xlabel(r"$\omega_0\sqrt{L/g}$")
-    axes[0, 0].legend(fontsize=8)
+    _marker_legend(axes[0, 0], resp)
     head = resp[0]
     fig.suptitle(f"strip theory, heading {head.heading_deg:g} deg", fontsize=11)
     fig.tight_layout()
     return fig
 
 
+def _marker_legend(ax: Any, resp: Sequence[MotionResponse]) -> None:
+    """The curves' legend, with an entry for each kind of mark drawn (flagged, scheme change, scheme step)."""
+    from matplotlib.lines import Line2D
+
+    handles, labels = ax.get_legend_handles_labels()
+    marks = (
+        (any(np.any(r.flagged) for r in resp), Line2D([], [], ls="none", marker="o", mfc="none", color="0.3"),
+         "flagged: resonance, ill-conditioned, near-zero encounter frequency"),
+        (any(_scheme_changes(r) for r in resp), Line2D([], [], ls=":", lw=0.8, color="0.3"),
+         "interaction scheme changes (scheme after it named)"),
+        (any(np.any(np.asarray(getattr(r, "interaction_flagged", ()), bool)) for r in resp),
+         Line2D([], [], ls="none", marker="x", color="0.3"), "scheme step between sections"),
+    )
+    for drawn, handle, text in marks:
+        if drawn:
+            handles.append(handle)
+            labels.append(text)
+    ax.legend(handles, labels, fontsize=7)
+
+
+def _scheme_changes(r: MotionResponse) -> list[int]:
+    """Indices i where the interaction scheme differs from frequency i - 1's."""
+    used = list(getattr(r, "interaction_used", ()) or ())
+    return [i for i in range(1, min(len(used), np.asarray(r.freq_nd).size)) if used[i] != used[i - 1]]
+
+
 def _scheme_marks(ax: Any, r: MotionResponse, x: np.ndarray, y: np.ndarray, color: str, label: bool) -> None:
     """Dotted lines where the interaction scheme changes between frequencies; crosses at scheme-flagged ones."""
     used = list(getattr(r, "interaction_used", ()) or ())
-    for i in range(1, min(len(used), x.size)):
-        if used[i] != used[i - 1]:
-            xm = 0.5 * (x[i - 1] + x[i])
-            ax.axvline(xm, color=color, ls=":", lw=0.8)
-            if label:
-                ax.annotate(used[i], (xm, 1.0), xycoords=("data", "axes fraction"), rotation=90, fontsize=6,
-                            va="top", ha="right", color=color)
+    for i in _scheme_changes(r):
+        xm = 0.5 * (x[i - 1] + x[i])
+        ax.axvline(xm, color=color, ls=":", lw=0.8)
+        if label:
+            ax.annotate(used[i], (xm, 1.0), xycoords=("data", "axes fraction"), rotation=90, fontsize=6,
+                        va="top", ha="right", color=color)
     jumps = np.asarray(getattr(r, "interaction_flagged", np.zeros(0, bool)), bool)
     if jumps.size == x.size and jumps.any():
         ax.plot(x[jumps], y[jumps], "x", color=color)
