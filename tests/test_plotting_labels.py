@@ -12,7 +12,7 @@ import pytest
 import hullblend.plotting as plotting
 from hullblend.conventions import GRAVITY
 from hullblend.parents import load_parent
-from hullblend.plotting import body_plan, plan, profile, pyplot, view_3d
+from hullblend.plotting import body_plan, overlapping_tick_labels, plan, profile, pyplot, view_3d
 from hullblend.plotting.seakeeping import response_figure
 
 
@@ -95,26 +95,13 @@ def test_seakeeping_plot_legend_names_the_marks():
     assert len(_legend_texts(plain.axes[0])) == 1
 
 
-def _overlaps(ax) -> dict[str, int]:
-    """Overlapping pairs of drawn tick labels per axis of a 3D Axes (ticks inside the view limits)."""
-    fig = ax.figure
-    fig.canvas.draw()
-    renderer = fig.canvas.get_renderer()
-    out = {}
-    for name in "xyz":
-        axis = getattr(ax, f"{name}axis")
-        lo, hi = sorted(axis.get_view_interval())
-        boxes = [t.label1.get_window_extent(renderer) for t in axis.get_major_ticks()
-                 if lo <= t.get_loc() <= hi and t.label1.get_text()]
-        assert len(boxes) >= 2, f"{name}: fewer than two tick labels"
-        out[name] = sum(a.overlaps(b) for i, a in enumerate(boxes) for b in boxes[i + 1:])
-    return out
-
-
 @pytest.mark.parametrize("name", ["chine-transom", "wigley"])
 def test_3d_view_tick_labels_do_not_overlap(name):
     """The true-aspect box of a long hull made the breadth and height ticks print on top of each other."""
     fig = pyplot().figure(figsize=(10, 5))
     ax = view_3d(load_parent(name), fig=fig)
-    assert _overlaps(ax) == {"x": 0, "y": 0, "z": 0}
+    assert overlapping_tick_labels(ax) == {"x": 0, "y": 0, "z": 0}  # counts the labels drawn (inside the limits)
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        lo, hi = sorted(axis.get_view_interval())
+        assert sum(lo <= t.get_loc() <= hi and bool(t.label1.get_text()) for t in axis.get_major_ticks()) >= 2
     assert "design waterline" in _legend_texts(ax)
