@@ -158,3 +158,10 @@ def test_optimisation_study_example(tmp_path, capsys):
     assert summary["population"] == 4 and summary["generations"] == 2 and summary["evaluations_failed"] == 0
     assert summary["best"]["ok"]
     assert summary["best"]["objectives"]["peak_pitch_acc"] <= summary["reference"]["objectives"]["peak_pitch_acc"]
+    # each particular says what it refers to: GM_T is the catamaran's, the volume one demihull's (issue 14)
+    of = summary["particulars_of"]
+    assert of["gm_t"] == "catamaran" and of["volume"] == "demihull" and of["total_volume"] == "catamaran"
+    assert of["kg"] == "vessel"
+    report = (tmp_path / "report.html").read_text()
+    assert "gm_t (catamaran, m)" in report and "volume (demihull, m^3)" in report
+    assert "<td>gm_t</td><td>catamaran</td><td>m</td>" in report and "per demihull" not in report

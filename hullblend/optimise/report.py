@@ -37,7 +37,38 @@ from .study import Study
 
 log = logging.getLogger(__name__)
 
-__all__ = ["write_outputs", "reference_decoded", "contributions"]
+__all__ = ["write_outputs", "reference_decoded", "contributions", "PARTICULARS", "particular_scope"]
+
+#: What each particular of a design refers to, and its unit. ``demihull``: the (demi)hull's own
+#: hydrostatics (one hull of a catamaran); ``catamaran``: the two hulls together (GM_T about the
+#: catamaran's centreplane, totals, the spacing); ``vessel``: the loading and the response (G, the
+#: flagged frequencies), the same for a monohull; ``study``: the study's nominal length L_N.
+PARTICULARS: dict[str, tuple[str, str]] = {
+    **dict.fromkeys(("length_wl", "length_wetted", "beam_wl", "draft", "lcb", "kb", "bm_t", "bm_l",
+                     "max_lateral_shift"), ("demihull", "m")),
+    "volume": ("demihull", "m^3"), "displacement": ("demihull", "kg"), "wetted_surface": ("demihull", "m^2"),
+    **dict.fromkeys(("lcb_over_l", "cb", "cp", "cm", "cwp", "l_over_b", "b_over_t"), ("demihull", "-")),
+    "volume_change": ("demihull", "fraction"),
+    "gm_t": ("catamaran", "m"), "s_over_l": ("catamaran", "-"), "separation": ("catamaran", "m"),
+    "total_volume": ("catamaran", "m^3"), "total_wetted_surface": ("catamaran", "m^2"),
+    "kg": ("vessel", "m"), "lcg": ("vessel", "m"), "n_flagged_frequencies": ("vessel", "count"),
+    "length_nominal": ("study", "m"),
+}
+
+
+def particular_scope(key: str, catamaran: bool) -> tuple[str, str]:
+    """(what ``key`` refers to, its unit): see :data:`PARTICULARS`; for a monohull "demihull" and
+    "catamaran" both read "hull" (GM_T is then the hull's own); unknown keys (a plugin's) give ("", "")."""
+    scope, unit = PARTICULARS.get(key, ("", ""))
+    if not catamaran and scope in ("demihull", "catamaran"):
+        scope = "hull"
+    return scope, unit
+
+
+def _labelled(key: str, catamaran: bool) -> str:
+    """``key (what it refers to, unit)`` for a table row."""
+    scope, unit = particular_scope(key, catamaran)
+    return f"{key} ({', '.join(v for v in (scope, unit) if v)})" if scope or unit else key
 
 
 def reference_decoded(study: Study, best_decoded: dict[str, Any] | None = None, parent_index: int = 0) -> dict[str, Any]:
@@ -216,7 +247,8 @@ def write_outputs(result: RunResult, figures: bool = True) -> dict[str, Any]:
     -------
     dict
         ``best`` and ``base`` (designs), ``reference`` (the base's objectives), ``change_percent``,
-        ``finding``, ``convergence``, ``contributions``, ``front``, ``files``.
+        ``finding``, ``convergence``, ``contributions``, ``front``, ``files``, ``particulars_of`` (what each
+        of the best design's particulars refers to: :func:`particular_scope`).
     """
     study, rundir = result.study, Path(result.rundir)
     files: dict[str, str] = {}
@@ -234,7 +266,7 @@ def write_outputs(result: RunResult, figures: bool = True) -> dict[str, Any]:
         "stage_time_totals_s": result.stage_time_totals, "genes": [g.name for g in study.genes],
         "fix": study.fix, "convergence": _convergence(study, result.history),
         "best": None, "base": None, "reference": None, "change_percent": None, "finding": None,
-        "contributions": [], "front": [],
+        "contributions": [], "front": [], "particulars_of": None,
     }
     best = result.ga.best
     base, base_dec = _base_record(study, records, best)
@@ -246,6 +278,8 @@ def write_outputs(result: RunResult, figures: bool = True) -> dict[str, Any]:
         hulls["parent"] = _hull_of(study, base["genome"], decoded=base_dec)
     if best is not None:
         summary["best"] = _design(study, best, study.decode(best["genome"]))
+        cat = "separation" in summary["best"]["particulars"]
+        summary["particulars_of"] = {k: particular_scope(k, cat)[0] for k in summary["best"]["particulars"]}
         ref = base["objectives"] if base is not None else {}
         summary["change_percent"] = {k: _pct(v, ref.get(k)) for k, v in best["objectives"].items()}
         hulls["best"] = _write_design(study, best, rundir, "best", files)
@@ -371,10 +405,12 @@ def _design_tables(summary: dict[str, Any], study: Study) -> list[str]:
         parts.append(_table([[f"{k} (limit {best['constraints'][k]['limit']:g})", *r[1:]]
                              for k, r in zip(cons, _change_rows(cons, bc, {k: c["value"] for k, c in
                                                                           best["constraints"].items()}))], head))
-    parts.append(f"<h3>Lengths and displacement (fix: {html.escape(summary['fix'])}; per demihull)</h3>")
+    parts.append(f"<h3>Lengths and displacement (fix: {html.escape(summary['fix'])})</h3>")
     keys = ["length_wetted", "length_wl", "volume", "displacement", "beam_wl", "draft", "lcb_over_l", "gm_t"]
     bp, cp = base.get("particulars") or {}, best["particulars"]
-    parts.append(_table(_change_rows([k for k in keys if k in cp], bp, cp), head))
+    cat = "separation" in cp
+    parts.append(_table([[_labelled(r[0], cat), *r[1:]] for r in _change_rows([k for k in keys if k in cp], bp, cp)],
+                        head))
     parts.append("<p>length_wetted: the submerged extent, bulb included (the length Doctors holds); "
                  "length_wl: the waterline's extent.</p><h3>Genes in their bounds</h3>")
     parts.append(_table([[g["gene"], g["low"], g["value"], g["high"], f"{100 * g['position']:.0f} %"]
@@ -414,8 +450,13 @@ def _write_html(summary: dict[str, Any], study: Study, result: RunResult, rundir
             parts.append(_table([[c["design"], "on" if c["distortion"] else "off",
                                   *[c["objectives"].get(n) for n in names], c["failure"] or ""]
                                  for c in summary["contributions"]], ["design", "distortion", *names, "failure"]))
-        parts.append("<h3>Particulars of the chosen design (per demihull for a catamaran)</h3>")
-        parts.append(_table([[k, v] for k, v in summary["best"]["particulars"].items()], ["particular", "value"]))
+        particulars = summary["best"]["particulars"]
+        cat = "separation" in particulars
+        parts.append("<h3>Particulars of the chosen design</h3><p>demihull: one hull of the catamaran; catamaran: "
+                     "both hulls (GM_T about its centreplane); vessel: the loading and the response.</p>"
+                     if cat else "<h3>Particulars of the chosen design</h3>")
+        parts.append(_table([[k, *particular_scope(k, cat), v] for k, v in particulars.items()],
+                            ["particular", "of", "unit", "value"]))
     if len(summary["front"]) > 1:
         names = [o.name for o in study.objectives]
         parts.append("<h2>Pareto front (every valid evaluation of the archive)</h2>")
