@@ -18,6 +18,7 @@ On the ``series64`` parent as a catamaran at S/L 0.2 (and as a monohull), Fn 0.5
 from __future__ import annotations
 
 import argparse
+import functools
 import os
 
 import numpy as np
@@ -45,10 +46,11 @@ def main() -> None:
         kw = dict(s_over_l=s_over_l, freq_nd=freq, interaction="auto" if s_over_l else "none",
                   n_sections=args.sections, n_segments=args.segments, roll_damping=0.05)
         seakeeping(hull, args.fn, heading_deg=120.0, lateral=True, **kw)  # warm the compiled kernels
-        rounds = {"heave-pitch": lambda: seakeeping(hull, args.fn, heading_deg=120.0, lateral=False, **kw),
-                  "six modes": lambda: seakeeping(hull, args.fn, heading_deg=120.0, lateral=True, **kw),
-                  "sweep 7": lambda: seakeeping_headings(hull, args.fn, HEADINGS, **kw),
-                  "sweep 7 exact": lambda: seakeeping_headings(hull, args.fn, HEADINGS, reuse="exact", **kw)}
+        rounds = {"heave-pitch": functools.partial(seakeeping, hull, args.fn, heading_deg=120.0, lateral=False, **kw),
+                  "six modes": functools.partial(seakeeping, hull, args.fn, heading_deg=120.0, lateral=True, **kw),
+                  "sweep 7": functools.partial(seakeeping_headings, hull, args.fn, HEADINGS, **kw),
+                  "sweep 7 exact": functools.partial(seakeeping_headings, hull, args.fn, HEADINGS, reuse="exact",
+                                                     **kw)}
         best = {k: np.inf for k in rounds}
         results = {}
         for _ in range(args.repeat):
