@@ -11,7 +11,8 @@ differently, or from a file that is not a readable archive, is refused
 Tables
 ------
 ``meta(key, value)``: format, version, study fingerprint, study name, seed, code
-(:func:`~hullblend.optimise.runner.code_fingerprint`).
+(:func:`~hullblend.optimise.runner.code_fingerprint`), settings (the study's validated settings,
+flat JSON: :meth:`~hullblend.optimise.study.Study.settings`; ``--resume`` names the first changed key).
 ``evaluations``: one row per distinct genome: key, generation first asked for,
 genome, ok, failure, objectives, constraints, particulars, stage_times, curves
 (JSON text), elapsed (s), created (unix time).
@@ -31,7 +32,7 @@ from typing import Any
 
 from ..errors import HullInputError
 
-__all__ = ["Archive", "ARCHIVE_NAME", "ARCHIVE_FORMAT", "to_json", "as_archived"]
+__all__ = ["Archive", "ARCHIVE_NAME", "ARCHIVE_FORMAT", "to_json", "as_archived", "settings_change"]
 
 #: File name of the archive inside RUNDIR.
 ARCHIVE_NAME = "archive.sqlite"
@@ -96,6 +97,25 @@ def as_archived(record: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
+_UNSET = object()
+
+
+def settings_change(old: dict[str, Any], new: dict[str, Any]) -> str | None:
+    """The first study key whose value differs between two flat settings dicts, as one phrase; None if none.
+
+    Keys are taken in the order of ``new`` (the study file's), then those only in ``old``;
+    a key present on one side only shows as "(unset)" on the other.
+    """
+    def shown(v: Any) -> str:
+        return "(unset)" if v is _UNSET else json.dumps(v)
+
+    for k in list(new) + [k for k in old if k not in new]:
+        a, b = old.get(k, _UNSET), new.get(k, _UNSET)
+        if a != b:
+            return f"study key '{k}' changed from {shown(a)} to {shown(b)}"
+    return None
+
+
 class Archive:
     """An open run archive (one SQLite file; use as a context manager).
 
@@ -110,10 +130,14 @@ class Archive:
         file must not exist yet.
     meta : dict, optional
         Extra meta entries written into a new archive (study name, seed).
+    settings : dict, optional
+        The study's :meth:`~hullblend.optimise.study.Study.settings` (flat dotted keys): stored in a
+        new archive (meta 'settings'); on resume compared key by key with the stored ones, and a
+        changed key refused naming it (the fingerprint decides for an archive without them).
     """
 
     def __init__(self, path: str | Path, fingerprint: str, resume: bool = False,
-                 meta: dict[str, str] | None = None) -> None:
+                 meta: dict[str, str] | None = None, settings: dict[str, Any] | None = None) -> None:
         self.path = Path(path)
         exists = self.path.exists() and self.path.stat().st_size > 0
         if exists and not resume:
@@ -122,11 +146,13 @@ class Archive:
         try:
             self._con = sqlite3.connect(str(self.path), timeout=30.0, isolation_level=None)
             if exists:
-                self._check(fingerprint)
+                self._check(fingerprint, settings)
             else:
                 self._con.execute("PRAGMA journal_mode=WAL")
                 self._con.executescript(_SCHEMA)
                 rows = {"format": ARCHIVE_FORMAT, "version": _VERSION, "fingerprint": fingerprint, **(meta or {})}
+                if settings is not None:
+                    rows["settings"] = to_json(settings)
                 with self._con:
                     self._con.execute("BEGIN")
                     self._con.executemany("INSERT INTO meta VALUES (?, ?)", [(k, str(v)) for k, v in rows.items()])
@@ -141,7 +167,7 @@ class Archive:
         except Exception:  # noqa: BLE001 - closing a broken connection
             pass
 
-    def _check(self, fingerprint: str) -> None:
+    def _check(self, fingerprint: str, settings: dict[str, Any] | None) -> None:
         ok = self._con.execute("PRAGMA integrity_check").fetchone()
         if not ok or ok[0] != "ok":
             raise sqlite3.DatabaseError(f"integrity check: {ok[0] if ok else 'no answer'}")
@@ -153,6 +179,18 @@ class Archive:
             raise sqlite3.DatabaseError(str(exc)) from None
         if meta.get("format") != ARCHIVE_FORMAT:
             raise sqlite3.DatabaseError(f"meta 'format' is {meta.get('format')!r}, not {ARCHIVE_FORMAT!r}")
+        if settings is not None and "settings" in meta:
+            try:
+                stored = json.loads(meta["settings"])
+            except json.JSONDecodeError as exc:
+                raise sqlite3.DatabaseError(f"meta 'settings' is not valid JSON ({exc})") from None
+            if not isinstance(stored, dict):
+                raise sqlite3.DatabaseError("meta 'settings' is not a table of study keys")
+            change = settings_change(stored, json.loads(to_json(settings)))
+            if change:
+                raise HullInputError(f"{change} since the run in '{self.path.parent}' started; "
+                                     "--resume needs the run's own settings")
+            return  # the validated settings decide (a default written out changes no evaluation)
         if meta.get("fingerprint") != fingerprint:
             raise HullInputError(
                 f"archive '{self.path}' was written by a different study (its settings other than [ga] changed); "

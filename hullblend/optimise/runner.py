@@ -167,8 +167,10 @@ class RunLock:
 def _open_archive(study: Study, rundir: Path, resume: bool, lock: RunLock | None = None) -> Archive:
     """Create RUNDIR, take its lock and open its archive (new, or the one to resume).
 
-    ``--resume`` needs an archive and the same ``[ga] seed`` (another seed would mix two runs); a changed
-    evaluating code is warned about.
+    ``--resume`` needs an archive and the run's own settings: every study key that changes results
+    (:meth:`Study.settings`, the seed among them) must be as stored, or the first changed key is named
+    (another seed or population would mix two runs); ``ga.generations`` may grow (the run is extended), and
+    what is not a study key (workers, scheduler, progress) is free. A changed evaluating code is warned about.
     """
     if rundir.exists() and not rundir.is_dir():
         raise HullInputError(f"-o '{rundir}': exists and is not a folder")
@@ -180,7 +182,7 @@ def _open_archive(study: Study, rundir: Path, resume: bool, lock: RunLock | None
     if lock is not None:
         lock.acquire()
     code = code_fingerprint()
-    archive = Archive(path, study.fingerprint(), resume=resume,
+    archive = Archive(path, study.fingerprint(), resume=resume, settings=study.settings(),
                       meta={"study": study.name, "source": study.source, "seed": str(study.ga.seed), "code": code})
     seed = archive.meta().get("seed")
     if resume and seed is not None and seed != str(study.ga.seed):

@@ -30,6 +30,7 @@ checkout, and in ``hullblend/_studies`` of an installed wheel (:func:`studies_di
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import tomllib
@@ -222,15 +223,63 @@ class Study:
                 out.append((lab, round_genome(g)))
         return out
 
+    def _parent_geometry(self) -> list[str]:
+        """SHA-256 of each parent's grid and waterline, in the order of :attr:`parents`."""
+        return [hashlib.sha256(np.ascontiguousarray(h.points).tobytes() + repr(h.waterline_z).encode()).hexdigest()
+                for h in load_parents(self.parents)]
+
     def fingerprint(self) -> str:
         """SHA-256 of everything that changes an evaluation (not the GA settings), for the archive."""
         payload = {k: v for k, v in self.raw.items() if k not in ("ga", "name", "description")}
         # the parents' geometry too: a changed parent file invalidates the archived evaluations
-        payload["parent_geometry"] = [
-            hashlib.sha256(np.ascontiguousarray(h.points).tobytes() + repr(h.waterline_z).encode()).hexdigest()
-            for h in load_parents(self.parents)]
+        payload["parent_geometry"] = self._parent_geometry()
         text = json.dumps(payload, sort_keys=True, default=str)
         return hashlib.sha256(text.encode()).hexdigest()
+
+    def settings(self) -> dict[str, Any]:
+        """Every validated setting that changes the run's results, flat: dotted study key -> JSON value.
+
+        The values are the validated ones (defaults filled in), so writing a default out changes
+        nothing. Left out: ``name``, ``description`` and ``ga.generations`` (more generations
+        extend a run: its first generations are the same), and whatever is not a study key
+        (workers, scheduler, progress bar). ``hull.parent_geometry[i]`` is the SHA-256 of parent
+        i's grid. The archive stores this dict; ``--resume`` compares it key by key
+        (:meth:`~hullblend.optimise.archive.Archive.check_settings`).
+        """
+        labels = self.parent_labels or self.parents
+        ga = {k: v for k, v in dataclasses.asdict(self.ga).items() if k != "generations"}
+        tree = {
+            "plugins": list(self.plugins),
+            "hull": {"parents": list(self.parents), "base": self.base, "fix": self.fix, "length": self.length,
+                     "volume": self.volume, "refine": list(self.refine),
+                     "parent_geometry": dict(zip(labels, self._parent_geometry()))},
+            "blend": {**{labels[self.parents.index(p)]: {"value": list(f)} for p, f in self.fixed_factors.items()},
+                      **{g.name[len("blend."):]: {"min": g.low, "max": g.high}
+                         for g in self.genes if g.name.startswith("blend.")}},
+            "vessel": {**self.vessel, **{g.name: {"min": g.low, "max": g.high}
+                                         for g in self.genes if not g.name.startswith("blend.")}},
+            "condition": self.condition,
+            "objectives": [{"kind": o.kind, "name": o.name, "direction": o.direction, **o.options}
+                           for o in self.objectives],
+            "constraints": self.constraints,
+            "ga": ga,
+        }
+        return _flat(json.loads(json.dumps(tree, default=str)))
+
+
+def _flat(value: Any, key: str = "") -> dict[str, Any]:
+    """A nested JSON value as {dotted key: leaf}; tables give ``a.b``, arrays of tables ``a[i].b``."""
+    if isinstance(value, dict):
+        out: dict[str, Any] = {}
+        for k, v in value.items():
+            out.update(_flat(v, f"{key}.{k}" if key else str(k)))
+        return out
+    if isinstance(value, list) and value and all(isinstance(v, dict) for v in value):
+        out = {}
+        for i, v in enumerate(value):
+            out.update(_flat(v, f"{key}[{i}]"))
+        return out
+    return {key: value}
 
 
 # ---------------------------------------------------------------------- loading

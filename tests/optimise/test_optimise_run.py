@@ -172,7 +172,7 @@ def test_archive_guards(write_study, tmp_path):
         run_study(st, tmp_path / "r", workers=1, progress=False)
     other = load_study(write_study("other.toml", generations=1, population=4,
                                    objectives='[[objectives]]\nkind = "wetted_surface"\n'))
-    with pytest.raises(HullInputError, match="different study"):
+    with pytest.raises(HullInputError, match=r"study key 'objectives\[0\].kind' changed"):
         run_study(other, tmp_path / "r", workers=1, progress=False, resume=True)
     bad = tmp_path / "bad"
     bad.mkdir()
