@@ -5,7 +5,10 @@ exactly one line on standard error naming the culprit (the flag or the file), no
 no file left behind. Three families are generated: bad hull files (encodings, other file
 kinds, JSON depth, types, shapes, non-finite and implausible numbers) given to every command
 that reads a hull, bad flag values for every command, and bad output paths for every flag
-that writes a file. The size cases (runaway frequencies, sections, panels, ...) run under a
+that writes a file. The optimiser adds three more: bad study keys and files (refused when the study is
+read: no evaluation, no run folder), bad ``optimise`` flags, and run archives spoiled row by row
+(invalid JSON, bad genomes, bad RNG states), which ``--resume`` refuses naming the archive and leaves
+as they are. The size cases (runaway frequencies, sections, panels, ...) run under a
 memory and time guard, so that a missing limit fails the test instead of the machine.
 
 The first bad-hull-file family runs through ``info`` only in the fast suite; the cross product
@@ -325,8 +328,10 @@ def _subst(argv: list[str], out: Path, **more: str) -> list[str]:
     return res
 
 
-def _check_refused(argv: list[str], culprit: str, root: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    """Run ``argv``; require exit 2, one stderr line naming ``culprit``, no traceback, no new file under root."""
+def _check_refused(argv: list[str], culprit: str, root: Path, capsys: pytest.CaptureFixture[str]) -> str:
+    """Run ``argv``; require exit 2, one stderr line naming ``culprit``, no traceback, no new file under root.
+
+    Returns the line."""
     before = _tree(root)
     capsys.readouterr()
     with _guard():
@@ -345,6 +350,7 @@ def _check_refused(argv: list[str], culprit: str, root: Path, capsys: pytest.Cap
     assert culprit in lines[0], f"message does not name {culprit!r}: {lines[0]}"
     left = _tree(root) - before
     assert not left, f"left behind: {sorted(left)}"
+    return lines[0]
 
 
 @pytest.fixture
@@ -434,3 +440,214 @@ def test_case_count() -> None:
     """The suite holds at least 300 generated cases (issue 15)."""
     n = (len(BAD_HULL_FILES) * len(HULL_COMMANDS) + len(BAD_FLAGS) + len(BAD_OUTPUTS) * len(OUTPUT_COMMANDS))
     assert n >= 300, n
+
+
+# ------------------------------------------------------------------ bad study files, flags and run archives
+def _default_study() -> str:
+    from hullblend.optimise import default_study_path
+
+    return default_study_path().read_text()
+
+
+_FIX = 'fix = "length-displacement"'
+
+
+def _hull_key(line: str) -> tuple[str, str]:
+    """The edit that adds ``line`` to the default study's [hull] table."""
+    return _FIX, f"{_FIX}\n{line}"
+
+
+#: (case id, (text to replace, replacement) in the default study, culprit key). Each is refused when the study
+#: is read: nothing is evaluated and no run folder is made.
+BAD_STUDIES: list[tuple[str, tuple[str, str], str]] = [
+    ("population-float", ("population = 32", "population = 1e11"), "ga.population"),
+    ("population-huge", ("population = 32", "population = 100000000000"), "ga.population"),
+    ("population-above-limit", ("population = 32", "population = 2004"), "ga.population"),
+    ("population-zero", ("population = 32", "population = 0"), "ga.population"),
+    ("population-text", ("population = 32", 'population = "many"'), "ga.population"),
+    ("population-bool", ("population = 32", "population = true"), "ga.population"),
+    ("generations-huge", ("generations = 12", "generations = 100000000000"), "ga.generations"),
+    ("evaluations-product", ("population = 32\ngenerations = 12", "population = 2000\ngenerations = 100"),
+     "ga.population"),
+    ("seed-negative", ("seed = 1", "seed = -1"), "ga.seed"),
+    ("crossover-nan", ("crossover_prob = 0.9", "crossover_prob = nan"), "ga.crossover_prob"),
+    ("refine-huge", _hull_key('refine = [1000, 1000]'),
+     "hull.refine[0]"),
+    ("refine-one-axis", _hull_key('refine = [1, 11]'),
+     "hull.refine[1]"),
+    ("refine-zero", _hull_key('refine = [0, 1]'), "hull.refine[0]"),
+    ("refine-short", _hull_key('refine = [2]'), "hull.refine"),
+    ("bounds-1e300", ("min = 0.0\nmax = 2.0", "min = -1e300\nmax = 1e300"), "blend.bulb-wide.min"),
+    ("bounds-max-1e300", ("min = 0.0\nmax = 2.0", "min = 0.0\nmax = 1e300"), "blend.bulb-wide.max"),
+    ("bounds-inf", ("min = 0.0\nmax = 2.0", "min = -inf\nmax = 2.0"), "blend.bulb-wide.min"),
+    ("bounds-nan", ("min = 0.0\nmax = 2.0", "min = nan\nmax = 2.0"), "blend.bulb-wide.min"),
+    ("bounds-reversed", ("min = 0.0\nmax = 2.0", "min = 2.0\nmax = 0.0"), "blend.bulb-wide"),
+    ("bounds-text", ("min = 0.0\nmax = 2.0", 'min = "zero"\nmax = 2.0'), "blend.bulb-wide.min"),
+    ("flagged-negative", ("flagged_frequencies_max = 3", "flagged_frequencies_max = -3"),
+     "constraints.flagged_frequencies_max"),
+    ("flagged-fraction", ("flagged_frequencies_max = 3", "flagged_frequencies_max = 1.5"),
+     "constraints.flagged_frequencies_max"),
+    ("l-over-b-negative", ("l_over_b_min = 6.0", "l_over_b_min = -6.0"), "constraints.l_over_b_min"),
+    ("b-over-t-zero", ("b_over_t_max = 4.0", "b_over_t_max = 0.0"), "constraints.b_over_t_max"),
+    ("gm-inf", ("gm_t_min = 1.0", "gm_t_min = inf"), "constraints.gm_t_min"),
+    ("fn-1e300", ("fn = 0.5", "fn = 1e300"), "condition.fn"),
+    ("fn-negative", ("fn = 0.5", "fn = -0.5"), "condition.fn"),
+    ("freq-1e300", ("freq_nd = [0.5, 4.0, 36]", "freq_nd = [0.5, 1e300, 36]"), "condition.freq_nd[1]"),
+    ("freq-one", ("freq_nd = [0.5, 4.0, 36]", "freq_nd = [0.5, 4.0, 1]"), "condition.freq_nd[2]"),
+    ("length-1e300", _hull_key('length = 1e300'), "hull.length"),
+    ("volume-negative", _hull_key('volume = -1.0'), "hull.volume"),
+    ("s-over-l-1e300", ("s_over_l = 0.3 ", "s_over_l = 1e300 "), "vessel.s_over_l"),
+    ("kg-bounds-1e300", ("s_over_l = 0.3 ", "kg = {min = 0.0, max = 1e300}\ns_over_l = 0.3 "), "vessel.kg.max"),
+    ("kyy-inf", ("kyy = 0.25", "kyy = inf"), "vessel.kyy"),
+    ("unknown-key", ("[ga]", "[ga]\npopulatoin = 8"), "ga.populatoin"),
+    ("interaction-unknown", ('interaction = "none"', 'interaction = "full"'), "condition.interaction"),
+]
+#: Whole study files that are not a study: (case id, file name, bytes).
+BAD_STUDY_FILES: list[tuple[str, str, bytes]] = [
+    ("utf16", "u16.toml", "name = 'x'\n".encode("utf-16")),
+    ("binary", "bin.toml", bytes(range(256)) * 4),
+    ("not-toml", "bad.toml", b"[hull\nparents = \n"),
+    ("nested-deep", "deep.toml", b"a = " + b"[" * 100_000 + b"]" * 100_000 + b"\n"),
+    ("empty", "empty.toml", b""),
+    ("json", "s.json.toml", json.dumps({"hull": {"parents": ["wigley"]}}).encode()),
+    ("too-big", "big.toml", b"# " + b"x" * 1_100_000 + b"\n"),
+]
+#: Bad optimise flags: (argv after "optimise STUDY", culprit); STUDY is the default study.
+BAD_OPTIMISE_FLAGS: list[tuple[list[str], str]] = [
+    (["--scheduler", "not-an-address"], "--scheduler"),
+    (["--scheduler", "tcp://127.0.0.1"], "--scheduler"),
+    (["--scheduler", "tcp://127.0.0.1:99999"], "--scheduler"),
+    (["--scheduler", ""], "--scheduler"),
+    (["--population", "100000000000"], "--population"),
+    (["--population", "1"], "--population"),
+    (["--generations", "0"], "--generations"),
+    (["--generations", "1e3"], "--generations"),
+    (["--seed", "-1"], "--seed"),
+    (["--workers", "0"], "--workers"),
+    (["--scheduler-timeout", "0"], "--scheduler-timeout"),
+    (["--scheduler-timeout", "inf"], "--scheduler-timeout"),
+    (["--resume"], "--resume"),
+]
+
+
+def _optimise(study: Path, out: Path, *more: str) -> list[str]:
+    return ["optimise", str(study), "-o", str(out / "run"), "--no-progress", "--no-figures", "--workers", "1", *more]
+
+
+@pytest.mark.parametrize("cid, edit, key", BAD_STUDIES, ids=[c[0] for c in BAD_STUDIES])
+def test_bad_study_key(cid, edit, key, case_dir, capsys) -> None:
+    text = _default_study()
+    assert edit[0] in text, f"the default study no longer has {edit[0]!r}"
+    study = case_dir / f"{cid}.toml"
+    study.write_text(text.replace(edit[0], edit[1], 1))
+    line = _check_refused(_optimise(study, case_dir), f"key '{key}'", case_dir, capsys)
+    assert study.name in line
+
+
+@pytest.mark.parametrize("cid, name, content", BAD_STUDY_FILES, ids=[c[0] for c in BAD_STUDY_FILES])
+def test_bad_study_file(cid, name, content, case_dir, capsys) -> None:
+    study = _write_bad(case_dir, name, content)
+    _check_refused(_optimise(study, case_dir), name, case_dir, capsys)
+
+
+@pytest.mark.parametrize("more, culprit", BAD_OPTIMISE_FLAGS, ids=[f"{c[0][0]}={c[0][1:]}" for c in BAD_OPTIMISE_FLAGS])
+def test_bad_optimise_flag(more, culprit, case_dir, capsys) -> None:
+    from hullblend.optimise import default_study_path
+
+    _check_refused(_optimise(default_study_path(), case_dir, *more), culprit, case_dir, capsys)
+
+
+#: A small study over library parents whose objective needs only the hydrostatics (quick to run and to resume).
+SMALL_STUDY = """name = "small"
+[hull]
+parents = ["chine-transom", "bulb-wide"]
+base = "chine-transom"
+fix = "none"
+[blend.bulb-wide]
+min = 0.0
+max = 1.0
+[vessel]
+type = "monohull"
+[[objectives]]
+kind = "wetted_surface"
+[ga]
+population = 4
+generations = 2
+seed = 1
+"""
+
+
+def test_failed_fresh_run_leaves_nothing(case_dir, capsys) -> None:
+    """A fresh run whose bounds hold no valid hull fails before its first evaluation: no run folder stays."""
+    study = case_dir / "none-valid.toml"
+    study.write_text(SMALL_STUDY.replace("[ga]", "[constraints]\nl_over_b_min = 1000.0\n[ga]"))
+    _check_refused(_optimise(study, case_dir), "none-valid.toml", case_dir, capsys)
+
+
+@pytest.fixture(scope="module")
+def small_run(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
+    """A finished run of :data:`SMALL_STUDY`: (study file, run folder)."""
+    root = tmp_path_factory.mktemp("small-run")
+    study = root / "small.toml"
+    study.write_text(SMALL_STUDY)
+    rc = main(_optimise(study, root, "--json"))
+    assert rc == 0
+    return study, root / "run"
+
+
+_BAD_EVAL = "UPDATE evaluations SET {} WHERE id = (SELECT min(id) FROM evaluations)"
+_BAD_GEN = "UPDATE generations SET {} WHERE generation = {}"
+#: (case id, SQL that spoils the finished run's archive); --resume must refuse it naming the archive.
+BAD_ARCHIVES: list[tuple[str, str]] = [
+    ("genome-bad-json", _BAD_EVAL.format("genome = '[0.1,'")),
+    ("genome-deep-json", _BAD_EVAL.format("genome = '" + "[" * 100_000 + "]" * 100_000 + "'")),
+    ("objectives-bad-json", _BAD_EVAL.format("objectives = '{\"wetted_surface\": '")),
+    ("curves-bad-json", _BAD_EVAL.format("curves = 'not json'")),
+    ("particulars-bad-json", _BAD_EVAL.format("particulars = '{'")),
+    ("genome-too-long", _BAD_EVAL.format("genome = '[0.1, 0.2, 0.3]'")),
+    ("genome-empty", _BAD_EVAL.format("genome = '[]'")),
+    ("genome-nan", _BAD_EVAL.format("genome = '[NaN]'")),
+    ("genome-inf", _BAD_EVAL.format("genome = '[Infinity]'")),
+    ("genome-string", _BAD_EVAL.format("genome = '[\"a\"]'")),
+    ("genome-number", _BAD_EVAL.format("genome = '0.5'")),
+    ("genome-null", _BAD_EVAL.format("genome = 'null'")),
+    ("genome-bool", _BAD_EVAL.format("genome = '[true]'")),
+    ("genome-not-its-key", _BAD_EVAL.format("genome = '[0.123456]'")),
+    ("ok-five", _BAD_EVAL.format("ok = 5")),
+    ("objectives-text", _BAD_EVAL.format("objectives = '{\"wetted_surface\": \"big\"}'")),
+    ("objectives-list", _BAD_EVAL.format("objectives = '[1, 2]'")),
+    ("generation-negative", _BAD_EVAL.format("generation = -4")),
+    ("rng-bad-json", _BAD_GEN.format("rng_state = '{\"bit'", 1)),
+    ("rng-string", _BAD_GEN.format("rng_state = '\"abc\"'", 1)),
+    ("rng-empty", _BAD_GEN.format("rng_state = '{}'", 0)),
+    ("rng-text-state", _BAD_GEN.format("rng_state = json_set(rng_state, '$.state.state', 'x')", 1)),
+    ("rng-other-seed", _BAD_GEN.format("rng_state = json_set(rng_state, '$.state.state', 12345)", 0)),
+    ("population-not-keys", _BAD_GEN.format("population = '[1, 2]'", 1)),
+    ("meta-settings-bad-json", "UPDATE meta SET value = '{' WHERE key = 'settings'"),
+    ("meta-format", "UPDATE meta SET value = 'something else' WHERE key = 'format'"),
+    ("no-evaluations-table", "DROP TABLE evaluations"),
+]
+
+
+@pytest.mark.parametrize("cid, sql", BAD_ARCHIVES, ids=[c[0] for c in BAD_ARCHIVES])
+def test_bad_archive_on_resume(cid, sql, small_run, case_dir, capsys) -> None:
+    import shutil
+    import sqlite3
+
+    from hullblend.optimise.archive import ARCHIVE_NAME
+
+    study, run = small_run
+    shutil.copytree(run, case_dir / "run")
+    con = sqlite3.connect(case_dir / "run" / ARCHIVE_NAME)
+    with con:
+        assert con.execute(sql).rowcount != 0 or sql.startswith("DROP")
+    con.close()
+    spoiled = (case_dir / "run" / ARCHIVE_NAME).read_bytes()
+    line = _check_refused(_optimise(study, case_dir, "--resume"), ARCHIVE_NAME, case_dir, capsys)
+    assert (case_dir / "run" / ARCHIVE_NAME).read_bytes() == spoiled, "the archive was changed"
+    assert "Error" not in line.split(":")[0]
+
+
+def test_archive_case_count() -> None:
+    """The study, flag and archive cases add to the suite's count (issue 15)."""
+    assert len(BAD_STUDIES) + len(BAD_STUDY_FILES) + len(BAD_OPTIMISE_FLAGS) + len(BAD_ARCHIVES) >= 80

@@ -11,11 +11,13 @@ completely before any evaluation; bad input exits 2 with one line.
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 from collections.abc import Callable
 
 from ..errors import HullInputError
-from ._common import checked, emit_json
+from ..optimise.tables import MAX_GENERATIONS, MAX_POPULATION
+from ._common import checked, emit_json, whole_number
 
 
 def _positive_int(flag: str) -> Callable[[str], int]:
@@ -24,6 +26,18 @@ def _positive_int(flag: str) -> Callable[[str], int]:
 
 _seed = checked("--seed", int, lambda v: v >= 0, ">= 0")
 _positive_seconds = checked("--scheduler-timeout", float, lambda v: v > 0 and v < float("inf"), "> 0")
+#: A Dask scheduler address: [tcp|tls|ucx]://HOST:PORT or HOST:PORT (HOST a name, an IPv4 or a bracketed IPv6).
+_ADDRESS = re.compile(r"(?:(?:tcp|tls|ucx)://)?(\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9._-]+):([0-9]{1,5})")
+
+
+def _scheduler_address(text: str) -> str:
+    """An argparse type for --scheduler: the address's form checked before Dask is imported or reached."""
+    m = _ADDRESS.fullmatch(text)
+    if not m or not 1 <= int(m.group(2)) <= 65535:
+        raise argparse.ArgumentTypeError(
+            f"--scheduler '{text}': not a scheduler address (expected tcp://HOST:PORT or tls://HOST:PORT, "
+            "port 1-65535)")
+    return text
 
 
 def register(sub: argparse._SubParsersAction, common: argparse.ArgumentParser) -> None:
@@ -34,13 +48,15 @@ def register(sub: argparse._SubParsersAction, common: argparse.ArgumentParser) -
     p.add_argument("study", nargs="?", default=None, metavar="STUDY.toml",
                    help="study file (default: the packaged doctors-bulb study)")
     p.add_argument("-o", "--output", required=True, metavar="RUNDIR", help="run folder (archive, best hull, report)")
-    p.add_argument("--generations", type=_positive_int("--generations"), help="override ga.generations")
-    p.add_argument("--population", type=_positive_int("--population"), help="override ga.population")
+    p.add_argument("--generations", type=whole_number("--generations", 1, MAX_GENERATIONS),
+                   help="override ga.generations")
+    p.add_argument("--population", type=whole_number("--population", 2, MAX_POPULATION),
+                   help="override ga.population")
     p.add_argument("--seed", type=_seed, help="override ga.seed")
     p.add_argument("--workers", type=_positive_int("--workers"), default=None,
                    help="local worker processes (default: number of cores; 1 = in this process)")
     where = p.add_mutually_exclusive_group()
-    where.add_argument("--scheduler", metavar="ADDRESS",
+    where.add_argument("--scheduler", metavar="ADDRESS", type=_scheduler_address,
                        help="evaluate on the Dask scheduler at tcp://HOST:PORT or tls://HOST:PORT (needs hullblend[dask])")
     where.add_argument("--scheduler-file", metavar="FILE",
                        help="evaluate on the Dask scheduler named in FILE (written by dask scheduler --scheduler-file)")

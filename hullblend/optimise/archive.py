@@ -26,7 +26,7 @@ import json
 import math
 import sqlite3
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -113,6 +113,53 @@ def settings_change(old: dict[str, Any], new: dict[str, Any]) -> str | None:
         a, b = old.get(k, _UNSET), new.get(k, _UNSET)
         if a != b:
             return f"study key '{k}' changed from {shown(a)} to {shown(b)}"
+    return None
+
+
+def _is_number(v: Any) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def _row_problem(rec: dict[str, Any], n_genes: int, key_of: Callable[[list[float]], str]) -> str | None:
+    """What is wrong with one decoded evaluation row (see :meth:`Archive.checked_evaluations`); None if nothing."""
+    g = rec["genome"]
+    if not isinstance(g, list) or len(g) != n_genes:
+        size = len(g) if isinstance(g, list) else type(g).__name__
+        return f"field 'genome' must be a list of {n_genes} numbers, got {size}"
+    if not all(_is_number(v) for v in g):
+        return f"field 'genome' must hold finite numbers, got {next(v for v in g if not _is_number(v))!r}"
+    if key_of(g) != rec["key"]:
+        return f"field 'genome' {g} does not give the row's key"
+    if rec["ok"] not in (0, 1):
+        return f"field 'ok' must be 0 or 1, got {rec['ok']!r}"
+    if rec["failure"] is not None and not isinstance(rec["failure"], str):
+        return "field 'failure' must be a text or null"
+    if not isinstance(rec["generation"], int) or rec["generation"] < 0:
+        return f"field 'generation' must be a whole number >= 0, got {rec['generation']!r}"
+    obj = rec["objectives"]
+    if not isinstance(obj, dict) or not all(v is None or _is_number(v) for v in obj.values()):
+        return "field 'objectives' must be a table of numbers (or null)"
+    if rec["ok"] and any(v is None for v in obj.values()):
+        return "field 'objectives' has a null value in a valid record"
+    for f in ("constraints", "particulars", "stage_times"):
+        if not isinstance(rec[f], dict):
+            return f"field '{f}' must be a table"
+    return None
+
+
+_STATE_KEYS = {"bit_generator", "state", "has_uint32", "uinteger"}
+
+
+def _state_problem(state: Any, expected: dict[str, Any] | None) -> str | None:
+    """What is wrong with a stored RNG state (numpy's ``bit_generator.state`` in the archive's form)."""
+    if not isinstance(state, dict) or set(state) != _STATE_KEYS:
+        return f"rng_state is not a numpy generator state (keys {', '.join(sorted(_STATE_KEYS))})"
+    inner = state["state"]
+    if not isinstance(state["bit_generator"], str) or not isinstance(inner, dict) or not inner or not all(
+            isinstance(v, int) and not isinstance(v, bool) for v in inner.values()):
+        return "rng_state is not a numpy generator state (bit_generator a name, state a table of integers)"
+    if expected is not None and state != expected:
+        return "rng_state is not the one the study's seed gives at generation 0"
     return None
 
 
@@ -237,6 +284,68 @@ class Archive:
                 rec[f] = json.loads(rec[f]) if rec[f] is not None else None
             rec["ok"] = bool(rec["ok"])
             yield rec
+
+    def checked_evaluations(self, n_genes: int, key_of: Callable[[list[float]], str]) -> list[dict[str, Any]]:
+        """Every stored evaluation, each row checked before a resumed run trusts it.
+
+        A row must hold valid JSON in its JSON fields, a genome of ``n_genes`` finite numbers whose
+        ``key_of`` is the row's key, ok 0 or 1, a failure text (or null) and objectives
+        ``{name: number or null}``.
+
+        Raises
+        ------
+        HullInputError
+            One line naming the archive, the row (its id and key) and the field; the file is left as it is.
+        """
+        out: list[dict[str, Any]] = []
+        cur = self._con.execute(
+            "SELECT id, key, generation, genome, ok, failure, objectives, constraints, particulars, stage_times, "
+            "curves, elapsed, created FROM evaluations ORDER BY id")
+        for row in cur:
+            rec = dict(zip(("id", "key", "generation", "genome", "ok", "failure", "objectives", "constraints",
+                            "particulars", "stage_times", "curves", "elapsed", "created"), row))
+            where = f"archive '{self.path}': evaluation row {rec.pop('id')} (key {str(rec['key'])[:40]!r})"
+            for f in _JSON_FIELDS:
+                try:
+                    rec[f] = json.loads(rec[f]) if rec[f] is not None else None
+                except (TypeError, ValueError, RecursionError) as exc:
+                    raise HullInputError(f"{where}: field '{f}' is not valid JSON ({str(exc)[:60]}); "
+                                         "the archive was altered: start a new RUNDIR") from None
+            problem = _row_problem(rec, n_genes, key_of)
+            if problem:
+                raise HullInputError(f"{where}: {problem}; the archive was altered: start a new RUNDIR")
+            rec["ok"] = bool(rec["ok"])
+            out.append(rec)
+        return out
+
+    def check_generations(self, first_state: dict[str, Any]) -> None:
+        """Check every stored generation row: JSON fields, a numpy RNG state, a population of keys.
+
+        ``first_state`` is the RNG state the study's seed gives at generation 0 (a resumed run
+        replays from it): a stored generation 0 with another state was not written by this run.
+
+        Raises
+        ------
+        HullInputError
+            One line naming the archive, the generation and the field.
+        """
+        cur = self._con.execute("SELECT generation, rng_state, population, stats FROM generations ORDER BY generation")
+        for gen, state, pop, stats in cur:
+            where = f"archive '{self.path}': generation row {gen}"
+            try:
+                state, pop, stats = json.loads(state), json.loads(pop), json.loads(stats)
+            except (TypeError, ValueError, RecursionError) as exc:
+                raise HullInputError(f"{where}: not valid JSON ({str(exc)[:60]}); the archive was altered: "
+                                     "start a new RUNDIR") from None
+            problem = _state_problem(state, first_state if gen == 0 else None)
+            if not isinstance(gen, int) or gen < 0:
+                problem = f"generation {gen!r} is not a whole number >= 0"
+            elif not (isinstance(pop, list) and all(isinstance(k, str) for k in pop)):
+                problem = "population is not a list of genome keys"
+            elif not isinstance(stats, dict):
+                problem = "stats is not a table"
+            if problem:
+                raise HullInputError(f"{where}: {problem}; the archive was altered: start a new RUNDIR")
 
     def count(self) -> int:
         """Number of stored evaluations."""

@@ -10,6 +10,7 @@ with exactly the archive and the best hull of an uninterrupted one.
 from __future__ import annotations
 
 import hashlib
+import json
 import logging
 import os
 import sys
@@ -23,7 +24,7 @@ import numpy as np
 from .. import __version__
 from ..errors import HullInputError
 from .algorithms import GAResult, run_ga
-from .archive import ARCHIVE_NAME, Archive, as_archived
+from .archive import ARCHIVE_NAME, Archive, as_archived, to_json
 from .front import Convergence, archive_result
 from .parallel import make_evaluator
 from .pipeline import screen
@@ -164,6 +165,16 @@ class RunLock:
             self.held = False
 
 
+def _check_rundir(rundir: Path, resume: bool) -> None:
+    """RUNDIR must be a folder (or not exist), and hold a run's archive to ``--resume`` it."""
+    if rundir.exists() and not rundir.is_dir():
+        raise HullInputError(f"-o '{rundir}': exists and is not a folder")
+    path = rundir / ARCHIVE_NAME
+    if resume and not (path.exists() and path.stat().st_size > 0):
+        raise HullInputError(f"--resume: there is no run to resume in '{rundir}' (no {ARCHIVE_NAME}); "
+                             "start it without --resume")
+
+
 def _open_archive(study: Study, rundir: Path, resume: bool, lock: RunLock | None = None) -> Archive:
     """Create RUNDIR, take its lock and open its archive (new, or the one to resume).
 
@@ -172,12 +183,8 @@ def _open_archive(study: Study, rundir: Path, resume: bool, lock: RunLock | None
     (another seed or population would mix two runs); ``ga.generations`` may grow (the run is extended), and
     what is not a study key (workers, scheduler, progress) is free. A changed evaluating code is warned about.
     """
-    if rundir.exists() and not rundir.is_dir():
-        raise HullInputError(f"-o '{rundir}': exists and is not a folder")
+    _check_rundir(rundir, resume)
     path = rundir / ARCHIVE_NAME
-    if resume and not (path.exists() and path.stat().st_size > 0):
-        raise HullInputError(f"--resume: there is no run to resume in '{rundir}' (no {ARCHIVE_NAME}); "
-                             "start it without --resume")
     rundir.mkdir(parents=True, exist_ok=True)
     if lock is not None:
         lock.acquire()
@@ -193,6 +200,17 @@ def _open_archive(study: Study, rundir: Path, resume: bool, lock: RunLock | None
         log.warning("the hullblend code that evaluates a candidate changed since %s was written: its evaluations "
                     "are reused as they are (start a new RUNDIR to re-evaluate with this code)", rundir / ARCHIVE_NAME)
     return archive
+
+
+def _remove_run(rundir: Path, made_dir: bool) -> None:
+    """Remove a failed fresh run's empty archive (with SQLite's side files), and RUNDIR if this run made it."""
+    for suffix in ("", "-wal", "-shm", "-journal"):
+        (rundir / (ARCHIVE_NAME + suffix)).unlink(missing_ok=True)
+    if made_dir:
+        try:
+            rundir.rmdir()
+        except OSError:  # something else was put there meanwhile: keep it
+            pass
 
 
 def run_study(study: Study, rundir: str | Path, *, resume: bool = False, workers: int | None = None,
@@ -231,10 +249,12 @@ def run_study(study: Study, rundir: str | Path, *, resume: bool = False, workers
     from tqdm import tqdm
 
     rundir = Path(rundir)
+    _check_rundir(rundir, resume)  # before a cluster is reached or a kernel compiled
     # the evaluator first (a Dask cluster is reached, checked and warmed up): a failure leaves no run folder
     evaluator = make_evaluator(workers, scheduler, client, study.plugins, scheduler_file=scheduler_file,
                                scheduler_timeout=scheduler_timeout)
     lock = RunLock(rundir)
+    made_dir = not rundir.exists()
     try:
         if hasattr(evaluator, "prepare"):
             evaluator.prepare(study, code_fingerprint)  # a Dask cluster warms the kernels on each worker
@@ -246,7 +266,16 @@ def run_study(study: Study, rundir: str | Path, *, resume: bool = False, workers
         lock.release()
         evaluator.close()
         raise
-    cache = {r["key"]: r for r in archive.evaluations()}
+    try:
+        if resume:  # a resumed run trusts what the archive holds: every row is checked first
+            # the GA's generation 0 starts from numpy's generator of the seed (algorithms.run_ga)
+            archive.check_generations(json.loads(to_json(np.random.default_rng(study.ga.seed).bit_generator.state)))
+        cache = {r["key"]: r for r in archive.checked_evaluations(study.n_genes, genome_key)}
+    except BaseException:
+        archive.close()
+        lock.release()
+        evaluator.close()
+        raise
     if resume:
         log.info("resuming: %d evaluations in the archive", len(cache))
     counts = {"new": 0, "cached": 0}
@@ -294,16 +323,21 @@ def run_study(study: Study, rundir: str | Path, *, resume: bool = False, workers
 
     convergence = Convergence(study)
     t0 = time.perf_counter()
+    done = False
     try:
         # a genome in the archive passed the screen when it was first asked for (a resume replays it)
         result = run_ga(study, evaluate_population, on_generation,
                         screen=lambda g: None if genome_key(g) in cache else screen(study, g))
         result = archive_result(result, cache.values(), study)  # the answer from every evaluation
+        done = True
     finally:
         bar.close()
         evaluator.close()
+        nothing = not done and not resume and archive.count() == 0
         archive.close()
         lock.release()
+        if nothing:  # a fresh run that failed before its first evaluation leaves nothing behind
+            _remove_run(rundir, made_dir)
     return RunResult(study=study, rundir=rundir, ga=result, history=history, n_new=counts["new"],
                      n_cached=counts["cached"], elapsed=time.perf_counter() - t0, evaluator=evaluator.name,
                      stage_time_totals=stage_totals)

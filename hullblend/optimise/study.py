@@ -72,6 +72,10 @@ __all__ = [
 ]
 
 
+#: Largest study file read, bytes: a study is a few kB of settings; the TOML parser holds the whole text.
+MAX_STUDY_BYTES = 1_000_000
+
+
 def studies_dir() -> Path:
     """The folder of the studies shipped with hullblend (source checkout or installed package)."""
     here = Path(__file__).resolve().parent.parent  # the hullblend package
@@ -304,12 +308,19 @@ def load_study(path: str | Path | None = None, overrides: dict[str, Any] | None 
         A missing or unreadable file, bad TOML, or any invalid key (the message names it).
     """
     p = default_study_path() if path is None else Path(path)
+    if p.is_dir():
+        raise HullInputError(f"study '{p}': is a folder, not a study file")
     if not p.is_file():
         raise HullInputError(f"study '{p}': no such file")
+    if p.stat().st_size > MAX_STUDY_BYTES:
+        raise HullInputError(f"study '{p}': {p.stat().st_size} bytes, more than a study file's limit of "
+                             f"{MAX_STUDY_BYTES} (a study is a few kB of settings)")
     try:
         data = tomllib.loads(p.read_text(encoding="utf-8"))
     except tomllib.TOMLDecodeError as exc:
         raise HullInputError(f"study '{p}': not valid TOML ({exc})") from None
+    except RecursionError:
+        raise HullInputError(f"study '{p}': not valid TOML (arrays or tables nested too deep)") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise HullInputError(f"study '{p}': cannot be read ({exc})") from None
     return study_from_dict(data, source=str(p), base_dir=p.parent, overrides=overrides)

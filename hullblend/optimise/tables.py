@@ -5,6 +5,8 @@ its table completely and returns plain values; :func:`~hullblend.optimise.study.
 calls them in file order and assembles the :class:`~hullblend.optimise.study.Study`.
 Every error is a :class:`~hullblend.errors.HullInputError` whose one-line message
 names the study and the key (``study 'x.toml': key 'ga.population' must be ...``).
+Every size and magnitude a study can set has an upper limit derived from the memory and
+time its largest value costs (``MAX_*`` below, the formula beside each).
 """
 
 from __future__ import annotations
@@ -33,6 +35,17 @@ __all__ = [
     "parse_constraints",
     "parse_ga",
     "NOT_IMPLEMENTED_INTERACTIONS",
+    "MAX_POPULATION",
+    "MAX_GENERATIONS",
+    "MAX_EVALUATIONS",
+    "MAX_REFINE",
+    "MAX_BLEND_FACTOR",
+    "MAX_LENGTH",
+    "MAX_VOLUME",
+    "MAX_KG",
+    "MAX_FN",
+    "MAX_SPEED",
+    "MAX_FREQ_ND",
 ]
 
 #: The blend-factor axes, in the order of a factor triple (a_x, a_y, a_z).
@@ -54,6 +67,40 @@ _GA_KEYS = {
     "population", "generations", "seed", "crossover_prob", "crossover_eta", "mutation_prob", "mutation_eta",
     "mutation_indpb", "tournament_size", "elite",
 }
+
+
+# ---------------------------------------------------------------------------------------------- limits
+# Upper limits of what a study can ask for, each from the memory and time its largest value costs (the
+# formula beside it), checked when the study is read, before anything is allocated or evaluated.
+#: Most individuals per generation (ga.population). DEAP's NSGA-II non-dominated sort compares every pair of
+#: the 2 P parents and offspring in Python, M (2 P)^2 comparisons per generation (1.6e7 at P = 2000, ~10 s).
+MAX_POPULATION = 2000
+#: Most generations (ga.generations); the evaluations' product below is the binding limit.
+MAX_GENERATIONS = 10_000
+#: Most evaluations of a run, ga.population x ga.generations. Time: P G t_eval / workers, t_eval ~ 0.2 s for the
+#: default study (20 sections x 20 segments x 36 frequencies): 5.6 h on one core at the limit. Memory: the
+#: archive holds ~5 kB per evaluation (0.5 GB) and the run keeps every record in memory (~10 kB each, 1 GB).
+MAX_EVALUATIONS = 100_000
+#: Most subdivisions per grid interval (hull.refine, each axis). A refined parent has
+#: (r_g (n_g - 1) + 1) (r_l (n_l - 1) + 1) points (24 B each; 0.8 MB at r = 10 on the 15 x 25 library grids,
+#: 8 GB at r = 1000) and every blend, cut and hydrostatic sum of an evaluation is linear in them.
+MAX_REFINE = 10
+#: Largest magnitude of a blend factor's bounds (blend.P.min/max). A factor a adds a times the parent's difference
+#: from the base (Doctors 1996 uses -1 to 2); beyond 10 the blend is a tenfold extrapolation, not a design
+#: (and 1e300 overflows the offsets).
+MAX_BLEND_FACTOR = 10.0
+#: Largest length and volume targets (hull.length m, hull.volume m^3): 20x the longest ship afloat, 1000x the
+#: largest displacement; keep every derived quantity finite.
+MAX_LENGTH, MAX_VOLUME = 10_000.0, 1e9
+#: Largest KG, m above the keel (vessel.kg and its bounds): above any hull's depth; keeps GM finite.
+MAX_KG = 1000.0
+#: Largest Froude number (condition.fn, condition.resistance_fn, an objective's fn) and speed (condition.speed,
+#: m/s): strip theory and Michell's thin-ship theory are for Fn below about 1.5 (planing begins near 1-1.5);
+#: 10 keeps every wave number g / U^2 representable on the section and offsets grids.
+MAX_FN, MAX_SPEED = 10.0, 300.0
+#: Largest non-dimensional frequency omega0 sqrt(L/g) (condition.freq_nd): a wave of length L / (100^2 / 2 pi),
+#: 1/1600 of the ship, far below what 200 sections resolve.
+MAX_FREQ_ND = 100.0
 
 
 @dataclass(frozen=True)
@@ -155,12 +202,14 @@ class Checker:
             raise self.fail(key, f"must be <= {high:g}, got {v:g}")
         return v
 
-    def integer(self, value: Any, key: str, low: int) -> int:
-        """A whole number >= low."""
+    def integer(self, value: Any, key: str, low: int, high: int | None = None, why: str = "") -> int:
+        """A whole number >= low (and <= high; ``why`` says what the upper limit bounds)."""
         if isinstance(value, bool) or not isinstance(value, int):
             raise self.fail(key, f"must be a whole number, got {value!r}")
         if value < low:
             raise self.fail(key, f"must be >= {low}, got {value}")
+        if high is not None and value > high:
+            raise self.fail(key, f"must be <= {high}{f' ({why})' if why else ''}, got {value}")
         return int(value)
 
     def choice(self, value: Any, key: str, options: tuple[str, ...]) -> str:
@@ -175,15 +224,16 @@ class Checker:
             raise self.fail(key, "must be true or false")
         return value
 
-    def bounds(self, value: dict[str, Any], key: str) -> tuple[float, float]:
-        """A ``{min, max}`` table with min < max."""
+    def bounds(self, value: dict[str, Any], key: str, low: float | None = None,
+               high: float | None = None) -> tuple[float, float]:
+        """A ``{min, max}`` table with min < max, both in [low, high]."""
         for k in value:
             if k not in ("min", "max"):
                 raise self.fail(f"{key}.{k}", "is not known (expected min, max)")
         if "min" not in value or "max" not in value:
             raise self.fail(key, "needs both 'min' and 'max'")
-        lo = self.number(value["min"], f"{key}.min")
-        hi = self.number(value["max"], f"{key}.max")
+        lo = self.number(value["min"], f"{key}.min", low, high)
+        hi = self.number(value["max"], f"{key}.max", low, high)
         if not lo < hi:
             raise self.fail(key, f"has reversed or empty bounds (min {lo:g} >= max {hi:g})")
         return lo, hi
@@ -251,12 +301,14 @@ def parse_hull(data: dict[str, Any], ck: Checker, base_dir: Path) -> HullTable:
         base = aliases[base]
     fix = ck.choice(hull.get("fix", "length-displacement"), "hull.fix",
                     ("none", "beam-draft", "length-displacement", "waterline-length-displacement"))
-    length = ck.number(hull["length"], "hull.length", 0.0, strict_low=True) if "length" in hull else None
-    volume = ck.number(hull["volume"], "hull.volume", 0.0, strict_low=True) if "volume" in hull else None
+    length = ck.number(hull["length"], "hull.length", 0.0, MAX_LENGTH, strict_low=True) if "length" in hull else None
+    volume = ck.number(hull["volume"], "hull.volume", 0.0, MAX_VOLUME, strict_low=True) if "volume" in hull else None
     ref = hull.get("refine", [1, 1])
     if not (isinstance(ref, list) and len(ref) == 2):
         raise ck.fail("hull.refine", "must be [girth, longitudinal] whole numbers >= 1")
-    refine = (ck.integer(ref[0], "hull.refine[0]", 1), ck.integer(ref[1], "hull.refine[1]", 1))
+    why = "a refined grid has r_g r_l times the points: memory and time of every evaluation"
+    refine = (ck.integer(ref[0], "hull.refine[0]", 1, MAX_REFINE, why),
+              ck.integer(ref[1], "hull.refine[1]", 1, MAX_REFINE, why))
     return HullTable(parents=parents, labels=labels, aliases=aliases, base=base, fix=fix, length=length,
                      volume=volume, refine=refine)
 
@@ -274,9 +326,9 @@ def _blend_entry(spec: Any, key: str, label: str, ck: Checker) -> tuple[float, f
         vals = v if isinstance(v, list) else [v, v, v]
         if len(vals) != 3:
             raise ck.fail(f"{key}.value", "must be a number or [ax, ay, az]")
-        ax, ay, az = (ck.number(x, f"{key}.value") for x in vals)
+        ax, ay, az = (ck.number(x, f"{key}.value", -MAX_BLEND_FACTOR, MAX_BLEND_FACTOR) for x in vals)
         return ax, ay, az
-    lo, hi = ck.bounds({k: spec[k] for k in ("min", "max") if k in spec}, key)
+    lo, hi = ck.bounds({k: spec[k] for k in ("min", "max") if k in spec}, key, -MAX_BLEND_FACTOR, MAX_BLEND_FACTOR)
     if ck.flag(spec.get("per_axis", False), f"{key}.per_axis"):
         return [Gene(f"blend.{label}.{a}", lo, hi) for a in AXES]
     return [Gene(f"blend.{label}", lo, hi)]
@@ -318,7 +370,7 @@ def parse_vessel(data: dict[str, Any], ck: Checker) -> tuple[dict[str, Any], lis
     vessel: dict[str, Any] = {"type": vtype}
     genes: list[Gene] = []
     for key, low, high, default in (("s_over_l", 0.0, 2.0, 0.3 if vtype == "catamaran" else None),
-                                    ("lcg_over_l", -0.5, 0.5, None), ("kg", 0.0, None, None)):
+                                    ("lcg_over_l", -0.5, 0.5, None), ("kg", 0.0, MAX_KG, None)):
         val = vessel_in.get(key, default)
         if key == "s_over_l" and vtype == "monohull" and key in vessel_in:
             raise ck.fail("vessel.s_over_l", "is given for a monohull (set vessel.type = \"catamaran\")")
@@ -349,8 +401,8 @@ def _frequencies(fr: Any, ck: Checker) -> tuple[float, float, int]:
     """``condition.freq_nd = [A, B, N]``: N frequencies omega0 sqrt(L/g) from A to B."""
     if not (isinstance(fr, list) and len(fr) == 3):
         raise ck.fail("condition.freq_nd", "must be [A, B, N]: N frequencies omega0 sqrt(L/g) from A to B")
-    a = ck.number(fr[0], "condition.freq_nd[0]", 0.0, strict_low=True)
-    b = ck.number(fr[1], "condition.freq_nd[1]", 0.0, strict_low=True)
+    a = ck.number(fr[0], "condition.freq_nd[0]", 0.0, MAX_FREQ_ND, strict_low=True)
+    b = ck.number(fr[1], "condition.freq_nd[1]", 0.0, MAX_FREQ_ND, strict_low=True)
     n = ck.integer(fr[2], "condition.freq_nd[2]", 2)
     if not a < b:
         raise ck.fail("condition.freq_nd", f"has reversed bounds ({a:g} >= {b:g})")
@@ -401,10 +453,10 @@ def parse_condition(data: dict[str, Any], ck: Checker) -> dict[str, Any]:
     if "fn" in cond_in and "speed" in cond_in:
         raise ck.fail("condition.speed", "is given together with condition.fn (give one)")
     if "speed" in cond_in:
-        condition["speed"] = ck.number(cond_in["speed"], "condition.speed", 0.0)
+        condition["speed"] = ck.number(cond_in["speed"], "condition.speed", 0.0, MAX_SPEED)
         condition["fn"] = None
     else:
-        condition["fn"] = ck.number(cond_in.get("fn", 0.5), "condition.fn", 0.0)
+        condition["fn"] = ck.number(cond_in.get("fn", 0.5), "condition.fn", 0.0, MAX_FN)
         condition["speed"] = None
     condition["heading_deg"] = ck.number(cond_in.get("heading_deg", 180.0), "condition.heading_deg", -360.0, 360.0)
     condition["freq_nd"] = _frequencies(cond_in.get("freq_nd", [0.5, 4.0, 36]), ck)
@@ -413,7 +465,7 @@ def parse_condition(data: dict[str, Any], ck: Checker) -> dict[str, Any]:
     condition["n_segments"] = ck.integer(cond_in.get("n_segments", 20), "condition.n_segments", 3)
     condition["sea"] = _sea(cond_in.get("sea"), ck)
     if "resistance_fn" in cond_in:
-        condition["resistance_fn"] = ck.number(cond_in["resistance_fn"], "condition.resistance_fn", 0.0,
+        condition["resistance_fn"] = ck.number(cond_in["resistance_fn"], "condition.resistance_fn", 0.0, MAX_FN,
                                                strict_low=True)
     return condition
 
@@ -438,6 +490,8 @@ def parse_objectives(data: dict[str, Any], ck: Checker, condition: dict[str, Any
         opts = {k: v for k, v in o.items() if k not in ("kind", "name", "direction")}
         spec = ObjectiveSpec(kind=kind, name=str(o.get("name", kind)), direction=direction, options=opts)
         check_objective(spec, key, condition, vessel, ck.fail)
+        if "fn" in opts:
+            ck.number(opts["fn"], f"{key}.fn", 0.0, MAX_FN, strict_low=True)
         objectives.append(spec)
     names = [o.name for o in objectives]
     if len(set(names)) != len(names):
@@ -446,10 +500,26 @@ def parse_objectives(data: dict[str, Any], ck: Checker, condition: dict[str, Any
 
 
 # ---------------------------------------------------------------------------------------------- [constraints]
+#: The range of each constraint (low, strictly above low): ratios are > 0, a count, a shift or a change >= 0.
+_CONSTRAINT_RANGE: dict[str, tuple[float | None, bool]] = {
+    "gm_t_min": (None, False), "b_over_t_min": (0.0, True), "b_over_t_max": (0.0, True),
+    "l_over_b_min": (0.0, True), "l_over_b_max": (0.0, True), "max_lateral_shift_max": (0.0, False),
+    "volume_change_max": (0.0, False), "flagged_frequencies_max": (0.0, False),
+}
+
+
+def _constraint(key: str, value: Any, ck: Checker) -> float:
+    """One ``[constraints]`` limit in its range; ``flagged_frequencies_max`` a whole count >= 0."""
+    if key == "flagged_frequencies_max":
+        return float(ck.integer(value, f"constraints.{key}", 0))
+    low, strict = _CONSTRAINT_RANGE[key]
+    return ck.number(value, f"constraints.{key}", low, strict_low=strict)
+
+
 def parse_constraints(data: dict[str, Any], ck: Checker, vessel: dict[str, Any]) -> dict[str, float]:
     """``[constraints]``: limit per key; a min/max pair must not be reversed; distortion limits need distortion."""
     cons_in = ck.table(data, "constraints", _CONSTRAINT_KEYS)
-    constraints = {k: ck.number(v, f"constraints.{k}") for k, v in cons_in.items()}
+    constraints = {k: _constraint(k, v, ck) for k, v in cons_in.items()}
     for lo_k, hi_k in (("b_over_t_min", "b_over_t_max"), ("l_over_b_min", "l_over_b_max")):
         if lo_k in constraints and hi_k in constraints and constraints[lo_k] >= constraints[hi_k]:
             raise ck.fail(f"constraints.{lo_k}", f"is not below constraints.{hi_k} (reversed bounds)")
@@ -468,8 +538,9 @@ def parse_ga(data: dict[str, Any], ck: Checker, overrides: dict[str, Any] | None
         if v is not None:
             ga_in[k] = v
     ga = GASettings(
-        population=ck.integer(ga_in.get("population", 16), "ga.population", 2),
-        generations=ck.integer(ga_in.get("generations", 8), "ga.generations", 1),
+        population=ck.integer(ga_in.get("population", 16), "ga.population", 2, MAX_POPULATION,
+                              "NSGA-II sorts M (2 P)^2 pairs per generation"),
+        generations=ck.integer(ga_in.get("generations", 8), "ga.generations", 1, MAX_GENERATIONS),
         seed=ck.integer(ga_in.get("seed", 1), "ga.seed", 0),
         crossover_prob=ck.number(ga_in.get("crossover_prob", 0.9), "ga.crossover_prob", 0.0, 1.0),
         crossover_eta=ck.number(ga_in.get("crossover_eta", 15.0), "ga.crossover_eta", 0.0, strict_low=True),
@@ -480,6 +551,10 @@ def parse_ga(data: dict[str, Any], ck: Checker, overrides: dict[str, Any] | None
         tournament_size=ck.integer(ga_in.get("tournament_size", 2), "ga.tournament_size", 1),
         elite=ck.integer(ga_in.get("elite", 1), "ga.elite", 0),
     )
+    if ga.population * ga.generations > MAX_EVALUATIONS:
+        raise ck.fail("ga.population", f"x ga.generations = {ga.population} x {ga.generations} = "
+                      f"{ga.population * ga.generations} evaluations: must be <= {MAX_EVALUATIONS} (time P G t_eval "
+                      f"/ workers, ~5.6 h on one core at the limit; archive ~5 kB and memory ~10 kB per evaluation)")
     if ga.elite >= ga.population:
         raise ck.fail("ga.elite", f"must be below ga.population ({ga.population})")
     if n_objectives > 1 and ga.population % 4:

@@ -123,7 +123,7 @@ def test_no_valid_design_fails_before_the_first_generation(write_study, tmp_path
         run_study(st, tmp_path / "r", workers=1, progress=False)
     msg = str(exc.value)
     assert "\n" not in msg and "blend.syn-full in [0, 1]" in msg and "l_over_b_max" in msg
-    assert rows(tmp_path / "r") == {}  # nothing evaluated
+    assert not (tmp_path / "r").exists()  # nothing evaluated, and a failed fresh run leaves no run folder
 
 
 def test_constraint_violation_is_recorded(write_study):
