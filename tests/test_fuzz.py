@@ -258,10 +258,9 @@ BAD_FLAGS += [
 #: Bad inputs whose fix belongs to another part of issue 15 (physics packages, blending): (argv, culprit, slow).
 BAD_FLAGS += [(SK + ["--lcg", "nan"], "--lcg"), (SK + ["--kg", "nan"], "--kg"), (SK + ["--lcg", "1e300"], "--lcg"),
               (["blend", "wigley=0", "series64=0", "-o", "OUT/b.hull.json"], "blend")]
-OUT_OF_SCOPE: list[tuple[list[str], str, bool]] = [
-    (RS + ["--fn", "1e-4"], "--fn", True),
-    (RS + ["--fn", "0.3", "--s-over-l", "1e8"], "--s-over-l", True),
-]
+#: Michell's integral below its lowest Froude number (about 0.0036: the node count grows as 1 / Fn^2).
+BAD_FLAGS += [(RS + ["--fn", "1e-4"], "--fn"), (RS + ["--fn", "1e-4", "--s-over-l", "0.3"], "--fn"),
+              (RS + ["--fn", "0.001:0.5:5"], "--fn"), (RS + ["--fn", "0.0035"], "--fn")]
 
 
 # ------------------------------------------------------------------ bad output paths
@@ -399,13 +398,13 @@ def test_bad_flag_value(argv, culprit, case_dir, capsys) -> None:
     _check_refused(_subst(argv, case_dir), culprit, case_dir, capsys)
 
 
-@pytest.mark.parametrize("argv, culprit", [
-    pytest.param(a, c, marks=[pytest.mark.xfail(reason="another part of issue 15")] + ([pytest.mark.slow] if slow else []))
-    for a, c, slow in OUT_OF_SCOPE
-], ids=[" ".join(a[2:] if a[0] != "blend" else a[:3]) for a, _, _ in OUT_OF_SCOPE])
-def test_bad_input_out_of_scope(argv, culprit, case_dir, capsys) -> None:
-    """Failing cases owned by the physics and blending parts of issue 15 (they pass once those are fixed)."""
-    _check_refused(_subst(argv, case_dir), culprit, case_dir, capsys)
+def test_michell_far_apart_in_bounded_memory(case_dir, capsys) -> None:
+    """S/L 1e8 (35.6 GiB before) is computed under the memory guard as twice one demihull: interference 1."""
+    capsys.readouterr()
+    with _guard():
+        rc = main(RS + ["--fn", "0.3", "--s-over-l", "1e8", "--json"])
+    out = json.loads(capsys.readouterr().out)
+    assert rc == 0 and out["interference"] == [1.0] and out["rw"] == out["rw_isolated"]
 
 
 @pytest.mark.parametrize("oid, path, plot_only", BAD_OUTPUTS, ids=[o[0] for o in BAD_OUTPUTS])

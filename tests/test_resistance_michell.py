@@ -16,7 +16,10 @@ import pytest
 from hulls import standard_wigley_table as wigley_table
 
 from hullblend.conventions import GRAVITY, RHO_SEA_WATER
-from hullblend.resistance import interference_factor, michell_amplitude, michell_wave_resistance
+from hullblend.errors import HullInputError
+from hullblend.parents import load_parent
+from hullblend.resistance import interference_factor, michell_amplitude, michell_wave_resistance, resistance
+from hullblend.resistance.michell import FAR_APART_K0S, MAX_NODES_PER_SPEED, MIN_FROUDE, wave_angle_nodes
 
 G = GRAVITY
 
@@ -136,3 +139,63 @@ def test_isolated_is_the_same_hulls_far_apart():
     mono = michell_wave_resistance(x, z, y, u)
     assert np.allclose(iso, 2 * mono, rtol=2e-3)  # the catamaran's denser wave-angle nodes
     assert np.array_equal(michell_wave_resistance(x, z, y, u, isolated=True), np.stack([mono, mono]))
+
+
+# ------------------------------------------------------------- limits: very low Fn, demihulls far apart
+def test_far_apart_criterion_is_twice_the_demihull():
+    """Beyond k0 S = FAR_APART_K0S the catamaran's R_w is twice the demihull's, exactly (the factor (3) is 2).
+
+    Reference: the full computation just below the criterion (k0 S = 0.9 FAR_APART_K0S), where the cross term
+    of (3) must already have cancelled: |R_w / (2 R_w,demihull) - 1| < 2e-5 (measured <= 4e-6 for
+    k0 S >= 300). Above it the node count no longer grows with S (S/L 1e8 takes as many nodes as a monohull).
+    """
+    x, z, y = wigley_table()
+    length = float(x[-1] - x[0])
+    for fn in (0.2, 0.35, 0.6):
+        U = fn * math.sqrt(G * length)
+        k0 = G / U**2
+        below = 0.9 * FAR_APART_K0S / k0
+        cat, iso = michell_wave_resistance(x, z, y, np.array([U]), separation=below, isolated=True)
+        assert abs(cat[0] / iso[0] - 1) < 2e-5, fn
+        above = 1.1 * FAR_APART_K0S / k0
+        cat, iso = michell_wave_resistance(x, z, y, np.array([U]), separation=above, isolated=True)
+        assert cat[0] == iso[0]
+        mono = michell_wave_resistance(x, z, y, np.array([U]))[0]
+        assert abs(cat[0] / (2 * mono) - 1) < 1e-12
+        far = wave_angle_nodes(x, z, np.array([U]), separation=1e8 * length)
+        assert far[0] == wave_angle_nodes(x, z, np.array([U]))[0]
+
+
+def test_low_froude_refused_before_allocation():
+    """Fn 1e-4 would take 2.5e8 wave-angle nodes (2.55 / Fn^2): refused naming fn, with the lowest Fn (~0.0036).
+
+    Reference: the node count formula of wave_angle_nodes against the quadrature's own nodes at Fn 0.01
+    (exact), and MIN_FROUDE = sqrt(8 / pi / MAX_NODES_PER_SPEED) computed at Fn 0.004 (accepted).
+    """
+    x, z, y = wigley_table()
+    length = float(x[-1] - x[0])
+    U = 0.01 * math.sqrt(G * length)
+    assert abs(wave_angle_nodes(x, z, np.array([U]))[0] * 0.01**2 - 8 / math.pi) < 0.01
+    assert 0.0035 < MIN_FROUDE < 0.0037
+    hull = load_parent("wigley")
+    for s_over_l in (None, 0.3):
+        with pytest.raises(HullInputError, match=r"^fn 0.0001: below the lowest Froude number .* about 0.0036") as exc:
+            resistance(hull, [0.3, 1e-4], s_over_l=s_over_l)
+        assert exc.value.parameter == "fn"
+    assert resistance(hull, [0.004]).cw[0] < 1e-7 * resistance(hull, [0.004]).cf[0]
+    with pytest.raises(HullInputError, match="wave-angle nodes"):
+        michell_wave_resistance(x, z, y, np.array([1e-4 * math.sqrt(G * length)]))
+
+
+def test_speeds_in_groups_give_the_speeds_alone():
+    """Many speeds are evaluated in groups of at most MAX_NODES_PER_SPEED nodes: each R_w is the one of its
+    speed alone (tolerance 1e-12 relative), so memory stays bounded whatever the number of speeds."""
+    x, z, y = wigley_table()
+    length = float(x[-1] - x[0])
+    fn = np.array([0.005, 0.3, 0.006, 0.5, 0.008])
+    u = fn * math.sqrt(G * length)
+    assert wave_angle_nodes(x, z, u, separation=0.3).sum() > MAX_NODES_PER_SPEED  # more than one group
+    together = michell_wave_resistance(x, z, y, u, separation=0.3, isolated=True)
+    alone = np.stack([michell_wave_resistance(x, z, y, u[i : i + 1], separation=0.3, isolated=True)[:, 0]
+                      for i in range(u.size)], axis=1)
+    assert np.allclose(together, alone, rtol=1e-12, atol=0)

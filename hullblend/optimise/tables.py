@@ -18,6 +18,7 @@ from typing import Any
 
 from .. import parents as library
 from ..errors import HullInputError
+from ..resistance.michell import MIN_FROUDE
 from .registry import OBJECTIVES, ObjectiveSpec, check_objective, import_plugins
 
 __all__ = [
@@ -465,8 +466,7 @@ def parse_condition(data: dict[str, Any], ck: Checker) -> dict[str, Any]:
     condition["n_segments"] = ck.integer(cond_in.get("n_segments", 20), "condition.n_segments", 3)
     condition["sea"] = _sea(cond_in.get("sea"), ck)
     if "resistance_fn" in cond_in:
-        condition["resistance_fn"] = ck.number(cond_in["resistance_fn"], "condition.resistance_fn", 0.0, MAX_FN,
-                                               strict_low=True)
+        condition["resistance_fn"] = ck.number(cond_in["resistance_fn"], "condition.resistance_fn", MIN_FROUDE, MAX_FN)
     return condition
 
 
@@ -491,7 +491,7 @@ def parse_objectives(data: dict[str, Any], ck: Checker, condition: dict[str, Any
         spec = ObjectiveSpec(kind=kind, name=str(o.get("name", kind)), direction=direction, options=opts)
         check_objective(spec, key, condition, vessel, ck.fail)
         if "fn" in opts:
-            ck.number(opts["fn"], f"{key}.fn", 0.0, MAX_FN, strict_low=True)
+            ck.number(opts["fn"], f"{key}.fn", MIN_FROUDE, MAX_FN)  # MIN_FROUDE: Michell's lowest
         objectives.append(spec)
     names = [o.name for o in objectives]
     if len(set(names)) != len(names):

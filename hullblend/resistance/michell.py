@@ -26,6 +26,13 @@ is multiplied by
     I(lambda) = 2 [cos^2(k_x d/2 + k_y S/2) + cos^2(k_x d/2 - k_y S/2)]      (3)
 
 which is 4 cos^2(k_y S / 2) without stagger and averages to 2 (twice one demihull) as S -> infinity.
+
+Limits (checked before anything is allocated, :func:`wave_angle_nodes`): the node count follows the
+phase, about 2.55 / Fn^2 for a monohull at low Fn, and at most :data:`MAX_NODES_PER_SPEED` are taken
+per speed, so Froude numbers below about :data:`MIN_FROUDE` (0.0036) are refused; speeds are
+evaluated in groups of at most that many nodes. Demihulls with k0 S >= :data:`FAR_APART_K0S` (1000)
+are computed as twice one demihull (the factor (3) replaced by its mean 2), so any spacing costs no
+more than a monohull.
 """
 
 from __future__ import annotations
@@ -39,7 +46,8 @@ from ..conventions import GRAVITY, RHO_SEA_WATER
 from ..errors import HullInputError
 from .amplitude import michell_amplitude
 
-__all__ = ["interference_factor", "michell_wave_resistance"]
+__all__ = ["interference_factor", "michell_wave_resistance", "wave_angle_nodes", "MAX_NODES_PER_SPEED",
+           "MIN_FROUDE", "FAR_APART_K0S"]
 
 #: Gauss-Legendre nodes per panel of the wave-angle quadrature.
 _GL_NODES = 8
@@ -102,6 +110,44 @@ class _Nodes:
     lambda_max: np.ndarray  # per speed
 
 
+#: Demihulls far apart: at k0 S = S / (Fn^2 L) of at least this, the catamaran's wave resistance is computed as
+#: twice one demihull's (the factor (3) replaced by its mean 2 at every node). The cross term of (3) oscillates
+#: k0 S lambda sqrt(lambda^2 - 1) / (2 pi) times and cancels: measured |R_w / (2 R_w,demihull) - 1| < 7e-5 for
+#: k0 S >= 25, < 2e-5 for k0 S >= 100 and < 4e-6 for k0 S >= 300 (Wigley and chine-transom demihulls, Fn 0.2-1,
+#: S/L 0.5-64), far below the quadrature's 4e-4. Without it the phase k0 S lambda^2 would set the node count
+#: (4e9 nodes at S/L = 1e8).
+FAR_APART_K0S = 1000.0
+
+
+def _effective_separation(k0: float, separation: float | None) -> float:
+    """S in the node layout: 0 for a monohull or for demihulls far apart (k0 S >= :data:`FAR_APART_K0S`)."""
+    if separation is None or k0 * float(separation) >= FAR_APART_K0S:
+        return 0.0
+    return float(separation)
+
+
+def _panel_counts(kk: float, l_eff: float, s_eff: float, lambda_max: float, n_theta: int | None
+                  ) -> tuple[float, float, int, int, int]:
+    """(lambda_max, lambda_c, panels of part 1, 2 and 3) of one speed's quadrature (see :func:`_lambda_nodes`)."""
+    lm = max(float(lambda_max), 2.5)
+    lc = lm if s_eff == 0 else min(lm, max(2.5, 0.5 * lm, math.sqrt(40.0 * math.pi / (kk * s_eff))))
+    # part 1: lambda = 1 + u^2, u in [0, 1]
+    ph1 = kk * (l_eff + 3.0 * s_eff)
+    n1 = max(2, math.ceil(2.0 * ph1 / _PANEL_PHASE))
+    p2a0, p2a1 = kk * (l_eff * 2.0 + s_eff * 4.0), kk * (l_eff * lc + s_eff * lc * lc)
+    n2a = max(1, math.ceil((p2a1 - p2a0) / _PANEL_PHASE))
+    n2b = math.ceil(kk * l_eff * (lm - lc) / _PANEL_PHASE) if lm > lc * (1 + 1e-12) else 0
+    if n_theta is not None:
+        per = max(3, int(n_theta) // _GL_NODES)
+        n1 = max(1, per // 4)
+        if n2b:
+            n2a = max(1, (per - n1) // 2)
+            n2b = max(1, per - n1 - n2a)
+        else:
+            n2a = max(1, per - n1)
+    return lm, lc, n1, n2a, n2b
+
+
 def _lambda_nodes(
     k0: np.ndarray,
     length: float,
@@ -120,28 +166,14 @@ def _lambda_nodes(
     (integration by parts). Each panel spans ``_PANEL_PHASE`` of phase with ``_GL_NODES`` points.
     ``n_theta`` (if given) fixes the node count per speed instead (split evenly).
     """
-    s_eff = 0.0 if separation is None else float(separation)
     l_eff = length + abs(stagger)
     owners, lams, weights, lasts, avgs = [], [], [], [], []
     lmax_out = np.empty(len(k0))
     for iq, kk in enumerate(np.atleast_1d(k0)):
-        lm = max(float(lambda_max[iq]), 2.5)
+        s_eff = _effective_separation(kk, separation)
+        lm, lc, n1, n2a, n2b = _panel_counts(kk, l_eff, s_eff, float(lambda_max[iq]), n_theta)
         lmax_out[iq] = lm
-        lc = lm if s_eff == 0 else min(lm, max(2.5, 0.5 * lm, math.sqrt(40.0 * math.pi / (kk * s_eff))))
-        # part 1: lambda = 1 + u^2, u in [0, 1]
-        ph1 = kk * (l_eff + 3.0 * s_eff)
-        n1 = max(2, int(math.ceil(2.0 * ph1 / _PANEL_PHASE)))
         p2a0, p2a1 = kk * (l_eff * 2.0 + s_eff * 4.0), kk * (l_eff * lc + s_eff * lc * lc)
-        n2a = max(1, int(math.ceil((p2a1 - p2a0) / _PANEL_PHASE)))
-        n2b = int(math.ceil(kk * l_eff * (lm - lc) / _PANEL_PHASE)) if lm > lc * (1 + 1e-12) else 0
-        if n_theta is not None:
-            per = max(3, int(n_theta) // _GL_NODES)
-            n1 = max(1, per // 4)
-            if n2b:
-                n2a = max(1, (per - n1) // 2)
-                n2b = max(1, per - n1 - n2a)
-            else:
-                n2a = max(1, per - n1)
         u, wu = _gauss_panels(0.0, 1.0, n1)
         lam1 = 1.0 + u * u
         w1 = wu * 2.0 / np.sqrt(2.0 + u * u)
@@ -160,7 +192,7 @@ def _lambda_nodes(
         last = np.zeros(n, bool)
         last[-_GL_NODES:] = True
         avg = np.zeros(n, bool)
-        avg[lam1.size + lam2.size :] = True
+        avg[0 if s_eff == 0 else lam1.size + lam2.size :] = True  # far apart: every node
         owners.append(np.full(n, iq))
         lams.append(np.concatenate([lam1, lam2, lam3]))
         weights.append(np.concatenate([w1, w2, w3]))
@@ -174,8 +206,67 @@ def _lambda_nodes(
 _CHUNK = 8192
 #: Largest lambda_max accepted (a cap on the node count).
 _LAMBDA_CAP = 400.0
-#: Most wave-angle nodes per speed (memory guard).
-_MAX_NODES_PER_SPEED = 200_000
+#: Most wave-angle nodes of one speed, and of the speeds evaluated together. A node costs ~100 B of node arrays
+#: and one hull amplitude (2) over the n_x x n_z table (~13 us at the default 121 x 25): 200 000 nodes are
+#: 20 MB and ~3 s. The count is (8 / (4 pi)) times the phase k0 (L lambda_max + S lambda_c^2) spanned,
+#: 2.55 / Fn^2 for a monohull at low Fn (lambda_max = 4): the limit is reached at Fn = 0.0036
+#: (:data:`MIN_FROUDE`); lower Froude numbers are refused, not computed.
+MAX_NODES_PER_SPEED = 200_000
+#: About the lowest Froude number U / sqrt(g L) Michell's integral is computed at (the exact bound depends on
+#: the hull's depth and a catamaran's spacing, see :func:`wave_angle_nodes`): sqrt(2.55 / MAX_NODES_PER_SPEED).
+#: Below it the wave resistance is negligible: C_W / C_F < 2e-8 at Fn 0.004 on every library parent (Wigley:
+#: C_W = 6e-10 against C_F = 0.011).
+MIN_FROUDE = math.sqrt(8.0 / math.pi / MAX_NODES_PER_SPEED)
+
+
+def _lambda_max(k0: np.ndarray, x: np.ndarray, z: np.ndarray, lambda_max: float | None) -> np.ndarray:
+    """lambda_max per speed: the given one or the default (:func:`_default_lambda_max`), capped at _LAMBDA_CAP."""
+    if lambda_max is None:
+        lmax = _default_lambda_max(k0, float(x[-1] - x[0]), float(-z[0]), float(x[1] - x[0]))
+    else:
+        lmax = np.full(k0.shape, float(lambda_max))
+    return np.minimum(lmax, _LAMBDA_CAP)
+
+
+def wave_angle_nodes(
+    x: np.ndarray,
+    z: np.ndarray,
+    speed: np.ndarray,
+    *,
+    separation: float | None = None,
+    stagger: float = 0.0,
+    g: float = GRAVITY,
+    n_theta: int | None = None,
+    lambda_max: float | None = None,
+) -> np.ndarray:
+    """Wave-angle nodes the quadrature of (1) takes at each speed, counted before anything is allocated.
+
+    Parameters
+    ----------
+    x, z : ndarray
+        Stations and heights of the offsets table, m (as :func:`michell_wave_resistance`).
+    speed : ndarray, shape (n_u,)
+        Speeds U > 0, m/s.
+    separation, stagger, g, n_theta, lambda_max
+        As :func:`michell_wave_resistance`.
+
+    Returns
+    -------
+    ndarray of int, shape (n_u,)
+        ``_GL_NODES`` times the panels, each spanning ``_PANEL_PHASE`` of the phase
+        k0 (L lambda + S lambda^2): about 2.55 / Fn^2 for a monohull at low Fn.
+    """
+    x = np.asarray(x, float)
+    u = np.atleast_1d(np.asarray(speed, float))
+    k0 = g / (u * u)
+    lmax = _lambda_max(k0, x, np.asarray(z, float), lambda_max)
+    l_eff = float(x[-1] - x[0]) + abs(stagger)
+    out = np.empty(u.size, int)
+    for i, kk in enumerate(k0):
+        _, _, n1, n2a, n2b = _panel_counts(float(kk), l_eff, _effective_separation(float(kk), separation),
+                                           float(lmax[i]), n_theta)
+        out[i] = _GL_NODES * (n1 + n2a + n2b)
+    return out
 
 
 def _default_lambda_max(k0: np.ndarray, length: float, depth: float, dx: float) -> np.ndarray:
@@ -213,18 +304,8 @@ def _weighted_amplitudes(
             f"half_thickness: must have shape {(x.size, z.size)}, got {y.shape}", parameter="half_thickness"
         )
     u = np.atleast_1d(np.asarray(speed, float))
-    if np.any(~np.isfinite(u)) or np.any(u <= 0):
-        raise HullInputError("speed: every speed must be finite and > 0", parameter="speed")
     k0 = g / (u * u)
-    length = float(x[-1] - x[0])
-    if lambda_max is None:
-        lmax = _default_lambda_max(k0, length, float(-z[0]), float(x[1] - x[0]))
-    else:
-        lmax = np.full(k0.shape, float(lambda_max))
-    lmax = np.minimum(lmax, _LAMBDA_CAP)
-    nodes = _lambda_nodes(k0, length, separation, stagger, n_theta, lmax)
-    if nodes.lam.size > _MAX_NODES_PER_SPEED * u.size:
-        raise HullInputError("n_theta: too many wave-angle nodes (lower lambda_max or n_theta)", parameter="n_theta")
+    nodes = _lambda_nodes(k0, float(x[-1] - x[0]), separation, stagger, n_theta, _lambda_max(k0, x, z, lambda_max))
     lam = nodes.lam
     kq = k0[nodes.owner]
     # in chunks of nodes: the (n_x, n_nodes) work arrays stay small at very low Froude numbers
@@ -302,13 +383,40 @@ def michell_wave_resistance(
         Wave resistance R_w of the whole configuration (both demihulls of a catamaran), N;
         with ``isolated`` stacked over that of the hulls far apart.
     """
-    nodes, f2, factor, u = _weighted_amplitudes(
-        x, z, half_thickness, speed, separation, stagger, g, n_theta, lambda_max
-    )
-    scale = 4.0 * rho * g * g / (math.pi * u * u)
-    rw = scale * _michell_integral(nodes, f2 * factor, u.size, tail)
+    u = np.atleast_1d(np.asarray(speed, float))
+    if np.any(~np.isfinite(u)) or np.any(u <= 0):
+        raise HullInputError("speed: every speed must be finite and > 0", parameter="speed")
+    counts = wave_angle_nodes(x, z, u, separation=separation, stagger=stagger, g=g, n_theta=n_theta,
+                              lambda_max=lambda_max)
+    if counts.max() > MAX_NODES_PER_SPEED:
+        i = int(np.argmax(counts))
+        raise HullInputError(
+            f"speed {u[i]:g}: Michell's integral needs {counts[i]} wave-angle nodes at this speed, more than the "
+            f"limit {MAX_NODES_PER_SPEED} (memory and time per node; the count grows as 1 / Fn^2)", parameter="speed")
+    rw = np.empty(u.size)
+    rw_iso = np.empty(u.size)
+    for group in _speed_groups(counts):  # bounded memory: at most MAX_NODES_PER_SPEED nodes at once
+        nodes, f2, factor, ug = _weighted_amplitudes(
+            x, z, half_thickness, u[group], separation, stagger, g, n_theta, lambda_max
+        )
+        scale = 4.0 * rho * g * g / (math.pi * ug * ug)
+        rw[group] = scale * _michell_integral(nodes, f2 * factor, ug.size, tail)
+        if isolated and separation is not None:
+            rw_iso[group] = scale * _michell_integral(nodes, f2 * 2.0, ug.size, tail)
     if not isolated:
         return rw
     if separation is None:
         return np.stack([rw, rw])
-    return np.stack([rw, scale * _michell_integral(nodes, f2 * 2.0, u.size, tail)])
+    return np.stack([rw, rw_iso])
+
+
+def _speed_groups(counts: np.ndarray) -> list[slice]:
+    """Consecutive speeds in groups of at most MAX_NODES_PER_SPEED nodes together (each group one speed or more)."""
+    groups, start, total = [], 0, 0
+    for i, c in enumerate(counts):
+        if total and total + c > MAX_NODES_PER_SPEED:
+            groups.append(slice(start, i))
+            start, total = i, 0
+        total += int(c)
+    groups.append(slice(start, counts.size))
+    return groups

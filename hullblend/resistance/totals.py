@@ -29,7 +29,7 @@ from ..conventions import GRAVITY, NU_SEA_WATER, RHO_SEA_WATER, TOL
 from ..errors import HullInputError, check_number
 from ..geometry import Hull, analysis_hull, check_separation, cut_sections, read_only
 from ..hydrostatics import hydrostatics
-from .michell import michell_wave_resistance
+from .michell import MAX_NODES_PER_SPEED, michell_wave_resistance, wave_angle_nodes
 from .offsets import DEFAULT_N_X, DEFAULT_N_Z, CentreplaneOffsets, centreplane_offsets
 
 __all__ = ["ResistanceResult", "ittc57_friction", "resistance", "catamaran_separation", "froude_numbers"]
@@ -172,6 +172,25 @@ def catamaran_separation(hull: Hull, s_over_l: float | None, length: float) -> f
         raise HullInputError(f"s_over_l {s_over_l:g}: {exc}", parameter="s_over_l") from None
 
 
+def _check_froude(fn: np.ndarray, nodes: np.ndarray) -> None:
+    """Refuse a Froude number whose Michell integral takes more than MAX_NODES_PER_SPEED wave-angle nodes.
+
+    Michell's integrand oscillates with the phase k0 L lambda (k0 L = 1 / Fn^2), 8 nodes per 4 pi of it,
+    so the count is about 2.55 / Fn^2 (monohull, :func:`~hullblend.resistance.michell.wave_angle_nodes`)
+    and the limit is reached near Fn = 0.0036 (:data:`~hullblend.resistance.michell.MIN_FROUDE`); the
+    lowest Fn of this hull is estimated from that scaling.
+    """
+    i = int(np.argmax(nodes))
+    if nodes[i] <= MAX_NODES_PER_SPEED:
+        return
+    fn_min = float(fn[i]) * math.sqrt(nodes[i] / MAX_NODES_PER_SPEED)
+    raise HullInputError(
+        f"fn {fn[i]:g}: below the lowest Froude number at which Michell's integral is computed on this hull, about "
+        f"{fn_min:.2g}: its integrand oscillates as k0 L lambda (k0 L = 1 / Fn^2) and would take {nodes[i]} "
+        f"wave-angle nodes, more than the limit {MAX_NODES_PER_SPEED} (about 2.55 / Fn^2 nodes; memory and time "
+        "per node); the wave resistance there is below 1e-7 of the friction on every library parent", parameter="fn")
+
+
 def _transom(ah: Hull, x_aft: float, wl: float, length: float) -> tuple[float, float]:
     """(area, centroid depth) of the wetted transom: the section at the aft end of the wetted length."""
     sec = cut_sections(ah, np.array([x_aft]), wl)[0]
@@ -262,6 +281,8 @@ def resistance(
     # wave resistance (Michell) of the configuration and of its hulls far apart
     off = centreplane_offsets(hull, n_x, n_z)
     speed = fn_arr * math.sqrt(g * length)
+    if n_theta is None:
+        _check_froude(fn_arr, wave_angle_nodes(off.x, off.z, speed, separation=separation, stagger=stagger, g=g))
     rw, rw_iso = michell_wave_resistance(off.x, off.z, off.half_thickness, speed, separation=separation,
                                          stagger=stagger, rho=rho, g=g, n_theta=n_theta, isolated=True)
     # coefficients on the whole vessel's wetted surface (ITTC 1978)
