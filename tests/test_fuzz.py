@@ -456,9 +456,9 @@ def _hull_key(line: str) -> tuple[str, str]:
     return _FIX, f"{_FIX}\n{line}"
 
 
-#: (case id, (text to replace, replacement) in the default study, culprit key). Each is refused when the study
-#: is read: nothing is evaluated and no run folder is made.
-BAD_STUDIES: list[tuple[str, tuple[str, str], str]] = [
+#: (case id, (text to replace, replacement[, text, replacement]) in the default study, culprit key). Each is
+#: refused when the study is read: nothing is evaluated and no run folder is made.
+BAD_STUDIES: list[tuple[str, tuple[str, ...], str]] = [
     ("population-float", ("population = 32", "population = 1e11"), "ga.population"),
     ("population-huge", ("population = 32", "population = 100000000000"), "ga.population"),
     ("population-above-limit", ("population = 32", "population = 2004"), "ga.population"),
@@ -493,6 +493,13 @@ BAD_STUDIES: list[tuple[str, tuple[str, str], str]] = [
     ("fn-negative", ("fn = 0.5", "fn = -0.5"), "condition.fn"),
     ("freq-1e300", ("freq_nd = [0.5, 4.0, 36]", "freq_nd = [0.5, 1e300, 36]"), "condition.freq_nd[1]"),
     ("freq-one", ("freq_nd = [0.5, 4.0, 36]", "freq_nd = [0.5, 4.0, 1]"), "condition.freq_nd[2]"),
+    ("freq-1e8", ("freq_nd = [0.5, 4.0, 36]", "freq_nd = [0.5, 4.0, 100000000]"), "condition.freq_nd[2]"),
+    ("sections-huge", ("n_sections = 20 ", "n_sections = 100000 "), "condition.n_sections"),
+    ("segments-huge", ("n_segments = 20", "n_segments = 100000"), "condition.n_segments"),
+    ("strip-layout", ("n_sections = 20 ", "n_sections = 200 ", "n_segments = 20", "n_segments = 100"),
+     "condition.n_sections x condition.n_segments^2"),
+    ("strip-work", ("n_sections = 20 ", "n_sections = 200 ", "freq_nd = [0.5, 4.0, 36]", "freq_nd = [0.5, 4.0, 1000]"),
+     "condition.freq_nd[2] x condition.n_sections x condition.n_segments^2"),
     ("length-1e300", _hull_key('length = 1e300'), "hull.length"),
     ("volume-negative", _hull_key('volume = -1.0'), "hull.volume"),
     ("s-over-l-1e300", ("s_over_l = 0.3 ", "s_over_l = 1e300 "), "vessel.s_over_l"),
@@ -536,10 +543,12 @@ def _optimise(study: Path, out: Path, *more: str) -> list[str]:
 @pytest.mark.parametrize("cid, edit, key", BAD_STUDIES, ids=[c[0] for c in BAD_STUDIES])
 def test_bad_study_key(cid, edit, key, case_dir, capsys) -> None:
     text = _default_study()
-    assert edit[0] in text, f"the default study no longer has {edit[0]!r}"
+    for old, new in zip(edit[::2], edit[1::2]):  # one or more (old, new) pairs
+        assert old in text, f"the default study no longer has {old!r}"
+        text = text.replace(old, new, 1)
     study = case_dir / f"{cid}.toml"
-    study.write_text(text.replace(edit[0], edit[1], 1))
-    line = _check_refused(_optimise(study, case_dir), f"key '{key}'", case_dir, capsys)
+    study.write_text(text)
+    line = _check_refused(_optimise(study, case_dir), key if " x " in key else f"key '{key}'", case_dir, capsys)
     assert study.name in line
 
 
@@ -645,6 +654,31 @@ def test_bad_archive_on_resume(cid, sql, small_run, case_dir, capsys) -> None:
     line = _check_refused(_optimise(study, case_dir, "--resume"), ARCHIVE_NAME, case_dir, capsys)
     assert (case_dir / "run" / ARCHIVE_NAME).read_bytes() == spoiled, "the archive was changed"
     assert "Error" not in line.split(":")[0]
+
+
+#: Seakeeping sizes beyond the section solver's limits: (--freq-nd N, --sections, --segments, the product named).
+SEAKEEPING_SIZES: list[tuple[int, int, int, str]] = [
+    (36, 200, 100, "--sections x --segments^2 = 200 x 100^2"),
+    (3, 51, 100, "--sections x --segments^2 = 51 x 100^2"),
+    (1000, 200, 20, "--freq-nd N x --sections x --segments^2 = 1000 x 200 x 20^2"),
+    (1000, 21, 50, "--freq-nd N x --sections x --segments^2 = 1000 x 21 x 50^2"),
+]
+
+
+@pytest.mark.parametrize("n_freq, n_sections, n_segments, named", SEAKEEPING_SIZES)
+def test_seakeeping_size_limits(n_freq, n_sections, n_segments, named) -> None:
+    """The combined size check the seakeeping command applies before allocating: one line with the formula and
+    the limit; the default size and the largest accepted products pass."""
+    from hullblend.cli._common import check_seakeeping_size, error_message
+    from hullblend.errors import HullInputError
+
+    with pytest.raises(HullInputError) as exc:
+        check_seakeeping_size(n_freq, n_sections, n_segments)
+    line = error_message(exc.value)
+    assert line.startswith(named) and "\n" not in line and "limit" in line
+    check_seakeeping_size(36, 20, 20)
+    check_seakeeping_size(1, 200, 50)  # 500 000: the memory limit itself
+    check_seakeeping_size(500, 200, 20)  # 40 000 000 < 50 000 000
 
 
 def test_archive_case_count() -> None:

@@ -21,13 +21,14 @@ import numpy as np
 
 from ..errors import HullInputError
 from ..geometry import Hull, jsonable, read_hull
+from ..hydrodynamics.strips import MAX_SECTIONS, MAX_SEGMENTS, MIN_SECTIONS, MIN_SEGMENTS, check_strip_size
 
 __all__ = [
     "FLAGS", "error_message", "load_hull_arg", "emit_json", "parse_range", "checked", "positive_float", "print_table",
     "bounded_float", "whole_number", "output_path", "output_folder", "PLOT_EXTENSIONS", "HullInputError",
     "MAX_RANGE_POINTS", "MIN_SECTIONS", "MAX_SECTIONS",
     "MIN_SEGMENTS", "MAX_SEGMENTS", "MAX_OFFSET_STATIONS", "MAX_OFFSET_WATERLINES", "MAX_PANELS",
-    "MAX_EXPORT_STATIONS", "MAX_EXPORT_WATERLINES", "MAX_RHO", "MAX_G", "MAX_TRIM_DEG",
+    "MAX_EXPORT_STATIONS", "MAX_EXPORT_WATERLINES", "MAX_RHO", "MAX_G", "MAX_TRIM_DEG", "check_seakeeping_size",
 ]
 
 
@@ -128,13 +129,10 @@ def emit_json(obj: Any) -> None:
 #: time is linear in N: one strip-theory solve of every section (seakeeping) or one Michell integral (resistance)
 #: per point, ~0.05-0.5 s each at the default grids, so N = 1000 is at most a few minutes.
 MAX_RANGE_POINTS = 1000
-#: Strips along the length (seakeeping --sections). Time = n_sections x N_freq Frank close-fit solves; memory
-#: is one section's system at a time, so 200 strips (10x the default 20) cost 10x the default time.
-MIN_SECTIONS, MAX_SECTIONS = 3, 200
-#: Segments per side of a section (seakeeping --segments). A catamaran section has 2 x 2 M unknowns (M per side,
-#: two demihulls): its dense complex matrix takes 16 (4 M)^2 B (2.6 MB at M = 100) and its LU (4 M)^3 / 3 complex
-#: operations (2e7, ~20 ms), for each of n_sections x N_freq solves.
-MIN_SEGMENTS, MAX_SEGMENTS = 2, 100
+# Strips (seakeeping --sections) and segments per side (--segments): MIN_SECTIONS, MAX_SECTIONS, MIN_SEGMENTS,
+# MAX_SEGMENTS are the section solver's, with their formulas, in hullblend.hydrodynamics.strips; so are the
+# combined limits of --sections x --segments^2 (memory) and N x --sections x --segments^2 (time) that
+# check_seakeeping_size applies.
 #: Offsets table of the Michell integral (resistance --nx x --nz, odd). The amplitude sums are chunked in the
 #: wave-angle nodes, so memory is ~16 n_x x 4096 B of work arrays plus the 8 n_x n_z B table; time per Froude
 #: number ~ n_x n_z n_nodes: 1001 x 201 is 67x the default 121 x 25.
@@ -152,6 +150,20 @@ MAX_G = 300.0
 #: Largest |trim|, degrees (info --trim-deg, exclusive): at 45 deg the waterline plane cuts the hull
 #: end-on and the hydrostatics of a ship afloat no longer apply.
 MAX_TRIM_DEG = 45.0
+
+
+def check_seakeeping_size(n_freq: int, n_sections: int, n_segments: int) -> None:
+    """Refuse a seakeeping size whose section-solver memory or time is beyond its limit, naming the flags.
+
+    The products --sections x --segments^2 (layout memory, at most
+    :data:`~hullblend.hydrodynamics.strips.MAX_STRIP_LAYOUT`) and N x --sections x --segments^2 (time, at
+    most :data:`~hullblend.hydrodynamics.strips.MAX_STRIP_WORK`; N the points of --freq-nd) are checked
+    before anything is allocated (:func:`hullblend.hydrodynamics.check_strip_size`, the formulas there).
+    """
+    try:
+        check_strip_size(n_freq, n_sections, n_segments, names=("--freq-nd N", "--sections", "--segments"))
+    except HullInputError as exc:  # the message names the flags already
+        raise HullInputError(str(exc)) from None
 
 
 def parse_range(text: str, flag: str, max_points: int = MAX_RANGE_POINTS) -> np.ndarray:

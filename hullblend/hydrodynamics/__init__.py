@@ -81,7 +81,7 @@ Modules, in import order (a module imports only those above it)::
     one_way         S3: the twin's S0 sources of the origin section as an incident field
     refinement      flagged bulb sections re-solved on subdivided contours
     coefficients    section_coefficients, one_way_coefficients and their frozen results
-    strips          section_hydrodynamics of strip sections: S0, S2, S3 and the auto blend
+    strips          section_hydrodynamics of strip sections: S0, S2, S3 and the auto blend; the size limits
 """
 
 from __future__ import annotations
@@ -97,12 +97,13 @@ from .coefficients import (
 )
 from .kernel import h_plus_log
 from .resonances import irregular_frequency_bound, water_column_resonance
-from .strips import section_hydrodynamics
+from .strips import check_strip_size, section_hydrodynamics
 
 __all__ = [
     "SectionHydrodynamics",
     "SectionCoefficients",
     "section_hydrodynamics",
+    "check_strip_size",
     "section_coefficients",
     "one_way_coefficients",
     "h_plus_log",

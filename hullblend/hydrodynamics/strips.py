@@ -46,7 +46,61 @@ from .coefficients import (
 )
 from .refinement import refine_bulb_sections
 
-__all__ = ["section_hydrodynamics", "blend_schemes"]
+__all__ = ["section_hydrodynamics", "blend_schemes", "check_strip_size", "MIN_SECTIONS", "MAX_SECTIONS",
+           "MIN_SEGMENTS", "MAX_SEGMENTS", "MAX_FREQUENCIES", "MAX_STRIP_LAYOUT", "MAX_STRIP_WORK"]
+
+# Limits of a strip problem: n_freq frequencies, n_sections strips of n_segments segments per side. Each is
+# chosen from the memory and time its largest value costs (the formula beside it), for the callers to check
+# before anything is allocated (:func:`check_strip_size`).
+#: Strips along the length. Time = n_sections x n_freq Frank close-fit solves: 200 strips (10x the default 20)
+#: cost 10x the default time.
+MIN_SECTIONS, MAX_SECTIONS = 3, 200
+#: Segments per side of a section. A catamaran section has 2 x 2 M unknowns (M per side, two demihulls): its dense
+#: complex matrix takes 16 (4 M)^2 B (2.6 MB at M = 100) and its LU (4 M)^3 / 3 complex operations (2e7, ~20 ms).
+MIN_SEGMENTS, MAX_SEGMENTS = 2, 100
+#: Frequencies: one solve of every section each, ~0.05-0.5 s per frequency at the default grids.
+MAX_FREQUENCIES = 1000
+#: Most n_sections x n_segments^2: the layout of the strips (segments, lid, quadrature entries of every pair of
+#: segments of every section) is held at once, ~1.8 kB per section and squared segment (measured: 3.8 GB peak at
+#: 200 x 100^2, S2 catamaran with lid), so the limit keeps it near 1 GB (500 000, e.g. 200 x 50^2 or 50 x 100^2).
+MAX_STRIP_LAYOUT = 500_000
+#: Most n_freq x n_sections x n_segments^2: the frequencies are solved in chunks of bounded memory, so the
+#: product bounds the time: one (2 M)^2 influence matrix per section and frequency, ~10 us per unit measured
+#: (S2 catamaran, 2 cores; "auto" ~3x): ~8 min at the limit, against 3 s at the default 36 x 20 x 20^2.
+MAX_STRIP_WORK = 50_000_000
+
+
+def check_strip_size(n_freq: int, n_sections: int, n_segments: int,
+                     names: tuple[str, str, str] = ("n_freq", "n_sections", "n_segments")) -> None:
+    """Refuse a strip problem whose layout memory or solve time is beyond the limits, before any allocation.
+
+    Parameters
+    ----------
+    n_freq, n_sections, n_segments : int
+        Frequencies, strips and segments per side.
+    names : tuple of str
+        How the caller's user names the three sizes (the message starts with them).
+
+    Raises
+    ------
+    HullInputError
+        One line with the product, the formula and the limit (:data:`MAX_STRIP_LAYOUT`,
+        :data:`MAX_STRIP_WORK`); ``parameter`` "n_sections".
+    """
+    nf, ns, nseg = names
+    layout = n_sections * n_segments**2
+    if layout > MAX_STRIP_LAYOUT:
+        raise HullInputError(
+            f"{ns} x {nseg}^2 = {n_sections} x {n_segments}^2 = {layout}: more than {MAX_STRIP_LAYOUT}, the limit of "
+            f"the section solver's memory (its layout holds ~1.8 kB per section and squared segment, "
+            f"{1.8e3 * layout / 1e9:.1f} GB here)", parameter="n_sections")
+    work = n_freq * layout
+    if work > MAX_STRIP_WORK:
+        raise HullInputError(
+            f"{nf} x {ns} x {nseg}^2 = {n_freq} x {n_sections} x {n_segments}^2 = {work}: more than "
+            f"{MAX_STRIP_WORK}, the limit of the section solver's time (one (2 M)^2 influence matrix per section "
+            f"and frequency, M segments per side, ~10 us per unit: {1e-5 * work / 60:.0f} min here)",
+            parameter="n_sections")
 
 _PER_FREQUENCY = ("added_mass", "damping", "potential", "far_field", "flagged")
 _PER_SECTION = ("midpoints", "normals", "lengths")

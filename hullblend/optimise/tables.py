@@ -18,6 +18,7 @@ from typing import Any
 
 from .. import parents as library
 from ..errors import HullInputError
+from ..hydrodynamics.strips import MAX_FREQUENCIES, MAX_SECTIONS, MAX_SEGMENTS, check_strip_size
 from ..resistance.michell import MIN_FROUDE
 from .registry import OBJECTIVES, ObjectiveSpec, check_objective, import_plugins
 
@@ -404,7 +405,7 @@ def _frequencies(fr: Any, ck: Checker) -> tuple[float, float, int]:
         raise ck.fail("condition.freq_nd", "must be [A, B, N]: N frequencies omega0 sqrt(L/g) from A to B")
     a = ck.number(fr[0], "condition.freq_nd[0]", 0.0, MAX_FREQ_ND, strict_low=True)
     b = ck.number(fr[1], "condition.freq_nd[1]", 0.0, MAX_FREQ_ND, strict_low=True)
-    n = ck.integer(fr[2], "condition.freq_nd[2]", 2)
+    n = ck.integer(fr[2], "condition.freq_nd[2]", 2, MAX_FREQUENCIES, "one solve of every section per frequency")
     if not a < b:
         raise ck.fail("condition.freq_nd", f"has reversed bounds ({a:g} >= {b:g})")
     return a, b, n
@@ -462,8 +463,15 @@ def parse_condition(data: dict[str, Any], ck: Checker) -> dict[str, Any]:
     condition["heading_deg"] = ck.number(cond_in.get("heading_deg", 180.0), "condition.heading_deg", -360.0, 360.0)
     condition["freq_nd"] = _frequencies(cond_in.get("freq_nd", [0.5, 4.0, 36]), ck)
     condition["interaction"] = _interaction(cond_in.get("interaction", "2d"), ck)
-    condition["n_sections"] = ck.integer(cond_in.get("n_sections", 20), "condition.n_sections", 3)
-    condition["n_segments"] = ck.integer(cond_in.get("n_segments", 20), "condition.n_segments", 3)
+    condition["n_sections"] = ck.integer(cond_in.get("n_sections", 20), "condition.n_sections", 3, MAX_SECTIONS,
+                                         "n_sections x n_freq section solves")
+    condition["n_segments"] = ck.integer(cond_in.get("n_segments", 20), "condition.n_segments", 3, MAX_SEGMENTS,
+                                         "a dense (4 M)^2 system per section and frequency")
+    try:
+        check_strip_size(condition["freq_nd"][2], condition["n_sections"], condition["n_segments"],
+                         names=("condition.freq_nd[2]", "condition.n_sections", "condition.n_segments"))
+    except HullInputError as exc:
+        raise HullInputError(f"study '{ck.source}': {exc}") from None
     condition["sea"] = _sea(cond_in.get("sea"), ck)
     if "resistance_fn" in cond_in:
         condition["resistance_fn"] = ck.number(cond_in["resistance_fn"], "condition.resistance_fn", MIN_FROUDE, MAX_FN)
