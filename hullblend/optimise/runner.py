@@ -202,6 +202,13 @@ def _open_archive(study: Study, rundir: Path, resume: bool, lock: RunLock | None
     return archive
 
 
+def _trusted_records(archive: Archive, study: Study, resume: bool) -> dict[str, dict[str, Any]]:
+    """The archive's records by key, every row checked first (a resumed run trusts what the archive holds)."""
+    if resume:  # the GA's generation 0 starts from numpy's generator of the seed (algorithms.run_ga)
+        archive.check_generations(json.loads(to_json(np.random.default_rng(study.ga.seed).bit_generator.state)))
+    return {r["key"]: r for r in archive.checked_evaluations(study.n_genes, genome_key)}
+
+
 def _remove_run(rundir: Path, made_dir: bool) -> None:
     """Remove a failed fresh run's empty archive (with SQLite's side files), and RUNDIR if this run made it."""
     for suffix in ("", "-wal", "-shm", "-journal"):
@@ -255,6 +262,7 @@ def run_study(study: Study, rundir: str | Path, *, resume: bool = False, workers
                                scheduler_timeout=scheduler_timeout)
     lock = RunLock(rundir)
     made_dir = not rundir.exists()
+    archive: Archive | None = None
     try:
         if hasattr(evaluator, "prepare"):
             evaluator.prepare(study, code_fingerprint)  # a Dask cluster warms the kernels on each worker
@@ -262,17 +270,10 @@ def run_study(study: Study, rundir: str | Path, *, resume: bool = False, workers
             warm_kernels(study, heartbeat=progress)  # compile once here; the pool's workers (started on the first
             # task) then load the on-disk cache
         archive = _open_archive(study, rundir, resume, lock)
+        cache = _trusted_records(archive, study, resume)
     except BaseException:
-        lock.release()
-        evaluator.close()
-        raise
-    try:
-        if resume:  # a resumed run trusts what the archive holds: every row is checked first
-            # the GA's generation 0 starts from numpy's generator of the seed (algorithms.run_ga)
-            archive.check_generations(json.loads(to_json(np.random.default_rng(study.ga.seed).bit_generator.state)))
-        cache = {r["key"]: r for r in archive.checked_evaluations(study.n_genes, genome_key)}
-    except BaseException:
-        archive.close()
+        if archive is not None:
+            archive.close()
         lock.release()
         evaluator.close()
         raise
