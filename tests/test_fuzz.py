@@ -5,7 +5,10 @@ exactly one line on standard error naming the culprit (the flag or the file), no
 no file left behind. Three families are generated: bad hull files (encodings, other file
 kinds, JSON depth, types, shapes, non-finite and implausible numbers) given to every command
 that reads a hull, bad flag values for every command, and bad output paths for every flag
-that writes a file. The size cases (runaway frequencies, sections, panels, ...) run under a
+that writes a file. The optimiser adds three more: bad study keys and files (refused when the study is
+read: no evaluation, no run folder), bad ``optimise`` flags, and run archives spoiled row by row
+(invalid JSON, bad genomes, bad RNG states), which ``--resume`` refuses naming the archive and leaves
+as they are. The size cases (runaway frequencies, sections, panels, ...) run under a
 memory and time guard, so that a missing limit fails the test instead of the machine.
 
 The first bad-hull-file family runs through ``info`` only in the fast suite; the cross product
@@ -255,10 +258,9 @@ BAD_FLAGS += [
 #: Bad inputs whose fix belongs to another part of issue 15 (physics packages, blending): (argv, culprit, slow).
 BAD_FLAGS += [(SK + ["--lcg", "nan"], "--lcg"), (SK + ["--kg", "nan"], "--kg"), (SK + ["--lcg", "1e300"], "--lcg"),
               (["blend", "wigley=0", "series64=0", "-o", "OUT/b.hull.json"], "blend")]
-OUT_OF_SCOPE: list[tuple[list[str], str, bool]] = [
-    (RS + ["--fn", "1e-4"], "--fn", True),
-    (RS + ["--fn", "0.3", "--s-over-l", "1e8"], "--s-over-l", True),
-]
+#: Michell's integral below its lowest Froude number (about 0.0036: the node count grows as 1 / Fn^2).
+BAD_FLAGS += [(RS + ["--fn", "1e-4"], "--fn"), (RS + ["--fn", "1e-4", "--s-over-l", "0.3"], "--fn"),
+              (RS + ["--fn", "0.001:0.5:5"], "--fn"), (RS + ["--fn", "0.0035"], "--fn")]
 
 
 # ------------------------------------------------------------------ bad output paths
@@ -325,8 +327,10 @@ def _subst(argv: list[str], out: Path, **more: str) -> list[str]:
     return res
 
 
-def _check_refused(argv: list[str], culprit: str, root: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    """Run ``argv``; require exit 2, one stderr line naming ``culprit``, no traceback, no new file under root."""
+def _check_refused(argv: list[str], culprit: str, root: Path, capsys: pytest.CaptureFixture[str]) -> str:
+    """Run ``argv``; require exit 2, one stderr line naming ``culprit``, no traceback, no new file under root.
+
+    Returns the line."""
     before = _tree(root)
     capsys.readouterr()
     with _guard():
@@ -345,6 +349,7 @@ def _check_refused(argv: list[str], culprit: str, root: Path, capsys: pytest.Cap
     assert culprit in lines[0], f"message does not name {culprit!r}: {lines[0]}"
     left = _tree(root) - before
     assert not left, f"left behind: {sorted(left)}"
+    return lines[0]
 
 
 @pytest.fixture
@@ -393,13 +398,13 @@ def test_bad_flag_value(argv, culprit, case_dir, capsys) -> None:
     _check_refused(_subst(argv, case_dir), culprit, case_dir, capsys)
 
 
-@pytest.mark.parametrize("argv, culprit", [
-    pytest.param(a, c, marks=[pytest.mark.xfail(reason="another part of issue 15")] + ([pytest.mark.slow] if slow else []))
-    for a, c, slow in OUT_OF_SCOPE
-], ids=[" ".join(a[2:] if a[0] != "blend" else a[:3]) for a, _, _ in OUT_OF_SCOPE])
-def test_bad_input_out_of_scope(argv, culprit, case_dir, capsys) -> None:
-    """Failing cases owned by the physics and blending parts of issue 15 (they pass once those are fixed)."""
-    _check_refused(_subst(argv, case_dir), culprit, case_dir, capsys)
+def test_michell_far_apart_in_bounded_memory(case_dir, capsys) -> None:
+    """S/L 1e8 (35.6 GiB before) is computed under the memory guard as twice one demihull: interference 1."""
+    capsys.readouterr()
+    with _guard():
+        rc = main(RS + ["--fn", "0.3", "--s-over-l", "1e8", "--json"])
+    out = json.loads(capsys.readouterr().out)
+    assert rc == 0 and out["interference"] == [1.0] and out["rw"] == out["rw_isolated"]
 
 
 @pytest.mark.parametrize("oid, path, plot_only", BAD_OUTPUTS, ids=[o[0] for o in BAD_OUTPUTS])
@@ -434,3 +439,248 @@ def test_case_count() -> None:
     """The suite holds at least 300 generated cases (issue 15)."""
     n = (len(BAD_HULL_FILES) * len(HULL_COMMANDS) + len(BAD_FLAGS) + len(BAD_OUTPUTS) * len(OUTPUT_COMMANDS))
     assert n >= 300, n
+
+
+# ------------------------------------------------------------------ bad study files, flags and run archives
+def _default_study() -> str:
+    from hullblend.optimise import default_study_path
+
+    return default_study_path().read_text()
+
+
+_FIX = 'fix = "length-displacement"'
+
+
+def _hull_key(line: str) -> tuple[str, str]:
+    """The edit that adds ``line`` to the default study's [hull] table."""
+    return _FIX, f"{_FIX}\n{line}"
+
+
+#: (case id, (text to replace, replacement[, text, replacement]) in the default study, culprit key). Each is
+#: refused when the study is read: nothing is evaluated and no run folder is made.
+BAD_STUDIES: list[tuple[str, tuple[str, ...], str]] = [
+    ("population-float", ("population = 32", "population = 1e11"), "ga.population"),
+    ("population-huge", ("population = 32", "population = 100000000000"), "ga.population"),
+    ("population-above-limit", ("population = 32", "population = 2004"), "ga.population"),
+    ("population-zero", ("population = 32", "population = 0"), "ga.population"),
+    ("population-text", ("population = 32", 'population = "many"'), "ga.population"),
+    ("population-bool", ("population = 32", "population = true"), "ga.population"),
+    ("generations-huge", ("generations = 12", "generations = 100000000000"), "ga.generations"),
+    ("evaluations-product", ("population = 32\ngenerations = 12", "population = 2000\ngenerations = 100"),
+     "ga.population"),
+    ("seed-negative", ("seed = 1", "seed = -1"), "ga.seed"),
+    ("crossover-nan", ("crossover_prob = 0.9", "crossover_prob = nan"), "ga.crossover_prob"),
+    ("refine-huge", _hull_key('refine = [1000, 1000]'),
+     "hull.refine[0]"),
+    ("refine-one-axis", _hull_key('refine = [1, 11]'),
+     "hull.refine[1]"),
+    ("refine-zero", _hull_key('refine = [0, 1]'), "hull.refine[0]"),
+    ("refine-short", _hull_key('refine = [2]'), "hull.refine"),
+    ("bounds-1e300", ("min = 0.0\nmax = 2.0", "min = -1e300\nmax = 1e300"), "blend.bulb-wide.min"),
+    ("bounds-max-1e300", ("min = 0.0\nmax = 2.0", "min = 0.0\nmax = 1e300"), "blend.bulb-wide.max"),
+    ("bounds-inf", ("min = 0.0\nmax = 2.0", "min = -inf\nmax = 2.0"), "blend.bulb-wide.min"),
+    ("bounds-nan", ("min = 0.0\nmax = 2.0", "min = nan\nmax = 2.0"), "blend.bulb-wide.min"),
+    ("bounds-reversed", ("min = 0.0\nmax = 2.0", "min = 2.0\nmax = 0.0"), "blend.bulb-wide"),
+    ("bounds-text", ("min = 0.0\nmax = 2.0", 'min = "zero"\nmax = 2.0'), "blend.bulb-wide.min"),
+    ("flagged-negative", ("flagged_frequencies_max = 3", "flagged_frequencies_max = -3"),
+     "constraints.flagged_frequencies_max"),
+    ("flagged-fraction", ("flagged_frequencies_max = 3", "flagged_frequencies_max = 1.5"),
+     "constraints.flagged_frequencies_max"),
+    ("l-over-b-negative", ("l_over_b_min = 6.0", "l_over_b_min = -6.0"), "constraints.l_over_b_min"),
+    ("b-over-t-zero", ("b_over_t_max = 4.0", "b_over_t_max = 0.0"), "constraints.b_over_t_max"),
+    ("gm-inf", ("gm_t_min = 1.0", "gm_t_min = inf"), "constraints.gm_t_min"),
+    ("fn-1e300", ("fn = 0.5", "fn = 1e300"), "condition.fn"),
+    ("fn-negative", ("fn = 0.5", "fn = -0.5"), "condition.fn"),
+    ("freq-1e300", ("freq_nd = [0.5, 4.0, 36]", "freq_nd = [0.5, 1e300, 36]"), "condition.freq_nd[1]"),
+    ("freq-one", ("freq_nd = [0.5, 4.0, 36]", "freq_nd = [0.5, 4.0, 1]"), "condition.freq_nd[2]"),
+    ("freq-1e8", ("freq_nd = [0.5, 4.0, 36]", "freq_nd = [0.5, 4.0, 100000000]"), "condition.freq_nd[2]"),
+    ("sections-huge", ("n_sections = 20 ", "n_sections = 100000 "), "condition.n_sections"),
+    ("segments-huge", ("n_segments = 20", "n_segments = 100000"), "condition.n_segments"),
+    ("strip-layout", ("n_sections = 20 ", "n_sections = 200 ", "n_segments = 20", "n_segments = 100"),
+     "condition.n_sections x condition.n_segments^2"),
+    ("strip-work", ("n_sections = 20 ", "n_sections = 200 ", "freq_nd = [0.5, 4.0, 36]", "freq_nd = [0.5, 4.0, 1000]"),
+     "condition.freq_nd[2] x condition.n_sections x condition.n_segments^2"),
+    ("length-1e300", _hull_key('length = 1e300'), "hull.length"),
+    ("volume-negative", _hull_key('volume = -1.0'), "hull.volume"),
+    ("s-over-l-1e300", ("s_over_l = 0.3 ", "s_over_l = 1e300 "), "vessel.s_over_l"),
+    ("kg-bounds-1e300", ("s_over_l = 0.3 ", "kg = {min = 0.0, max = 1e300}\ns_over_l = 0.3 "), "vessel.kg.max"),
+    ("kyy-inf", ("kyy = 0.25", "kyy = inf"), "vessel.kyy"),
+    ("unknown-key", ("[ga]", "[ga]\npopulatoin = 8"), "ga.populatoin"),
+    ("interaction-unknown", ('interaction = "none"', 'interaction = "full"'), "condition.interaction"),
+]
+#: Whole study files that are not a study: (case id, file name, bytes).
+BAD_STUDY_FILES: list[tuple[str, str, bytes]] = [
+    ("utf16", "u16.toml", "name = 'x'\n".encode("utf-16")),
+    ("binary", "bin.toml", bytes(range(256)) * 4),
+    ("not-toml", "bad.toml", b"[hull\nparents = \n"),
+    ("nested-deep", "deep.toml", b"a = " + b"[" * 100_000 + b"]" * 100_000 + b"\n"),
+    ("empty", "empty.toml", b""),
+    ("json", "s.json.toml", json.dumps({"hull": {"parents": ["wigley"]}}).encode()),
+    ("too-big", "big.toml", b"# " + b"x" * 1_100_000 + b"\n"),
+]
+#: Bad optimise flags: (argv after "optimise STUDY", culprit); STUDY is the default study.
+BAD_OPTIMISE_FLAGS: list[tuple[list[str], str]] = [
+    (["--scheduler", "not-an-address"], "--scheduler"),
+    (["--scheduler", "tcp://127.0.0.1"], "--scheduler"),
+    (["--scheduler", "tcp://127.0.0.1:99999"], "--scheduler"),
+    (["--scheduler", ""], "--scheduler"),
+    (["--population", "100000000000"], "--population"),
+    (["--population", "1"], "--population"),
+    (["--generations", "0"], "--generations"),
+    (["--generations", "1e3"], "--generations"),
+    (["--seed", "-1"], "--seed"),
+    (["--workers", "0"], "--workers"),
+    (["--scheduler-timeout", "0"], "--scheduler-timeout"),
+    (["--scheduler-timeout", "inf"], "--scheduler-timeout"),
+    (["--resume"], "--resume"),
+]
+
+
+def _optimise(study: Path, out: Path, *more: str) -> list[str]:
+    return ["optimise", str(study), "-o", str(out / "run"), "--no-progress", "--no-figures", "--workers", "1", *more]
+
+
+@pytest.mark.parametrize("cid, edit, key", BAD_STUDIES, ids=[c[0] for c in BAD_STUDIES])
+def test_bad_study_key(cid, edit, key, case_dir, capsys) -> None:
+    text = _default_study()
+    for old, new in zip(edit[::2], edit[1::2]):  # one or more (old, new) pairs
+        assert old in text, f"the default study no longer has {old!r}"
+        text = text.replace(old, new, 1)
+    study = case_dir / f"{cid}.toml"
+    study.write_text(text)
+    line = _check_refused(_optimise(study, case_dir), key if " x " in key else f"key '{key}'", case_dir, capsys)
+    assert study.name in line
+
+
+@pytest.mark.parametrize("cid, name, content", BAD_STUDY_FILES, ids=[c[0] for c in BAD_STUDY_FILES])
+def test_bad_study_file(cid, name, content, case_dir, capsys) -> None:
+    study = _write_bad(case_dir, name, content)
+    _check_refused(_optimise(study, case_dir), name, case_dir, capsys)
+
+
+@pytest.mark.parametrize("more, culprit", BAD_OPTIMISE_FLAGS, ids=[f"{c[0][0]}={c[0][1:]}" for c in BAD_OPTIMISE_FLAGS])
+def test_bad_optimise_flag(more, culprit, case_dir, capsys) -> None:
+    from hullblend.optimise import default_study_path
+
+    _check_refused(_optimise(default_study_path(), case_dir, *more), culprit, case_dir, capsys)
+
+
+#: A small study over library parents whose objective needs only the hydrostatics (quick to run and to resume).
+SMALL_STUDY = """name = "small"
+[hull]
+parents = ["chine-transom", "bulb-wide"]
+base = "chine-transom"
+fix = "none"
+[blend.bulb-wide]
+min = 0.0
+max = 1.0
+[vessel]
+type = "monohull"
+[[objectives]]
+kind = "wetted_surface"
+[ga]
+population = 4
+generations = 2
+seed = 1
+"""
+
+
+def test_failed_fresh_run_leaves_nothing(case_dir, capsys) -> None:
+    """A fresh run whose bounds hold no valid hull fails before its first evaluation: no run folder stays."""
+    study = case_dir / "none-valid.toml"
+    study.write_text(SMALL_STUDY.replace("[ga]", "[constraints]\nl_over_b_min = 1000.0\n[ga]"))
+    _check_refused(_optimise(study, case_dir), "none-valid.toml", case_dir, capsys)
+
+
+@pytest.fixture(scope="module")
+def small_run(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
+    """A finished run of :data:`SMALL_STUDY`: (study file, run folder)."""
+    root = tmp_path_factory.mktemp("small-run")
+    study = root / "small.toml"
+    study.write_text(SMALL_STUDY)
+    rc = main(_optimise(study, root, "--json"))
+    assert rc == 0
+    return study, root / "run"
+
+
+_BAD_EVAL = "UPDATE evaluations SET {} WHERE id = (SELECT min(id) FROM evaluations)"
+_BAD_GEN = "UPDATE generations SET {} WHERE generation = {}"
+#: (case id, SQL that spoils the finished run's archive); --resume must refuse it naming the archive.
+BAD_ARCHIVES: list[tuple[str, str]] = [
+    ("genome-bad-json", _BAD_EVAL.format("genome = '[0.1,'")),
+    ("genome-deep-json", _BAD_EVAL.format("genome = '" + "[" * 100_000 + "]" * 100_000 + "'")),
+    ("objectives-bad-json", _BAD_EVAL.format("objectives = '{\"wetted_surface\": '")),
+    ("curves-bad-json", _BAD_EVAL.format("curves = 'not json'")),
+    ("particulars-bad-json", _BAD_EVAL.format("particulars = '{'")),
+    ("genome-too-long", _BAD_EVAL.format("genome = '[0.1, 0.2, 0.3]'")),
+    ("genome-empty", _BAD_EVAL.format("genome = '[]'")),
+    ("genome-nan", _BAD_EVAL.format("genome = '[NaN]'")),
+    ("genome-inf", _BAD_EVAL.format("genome = '[Infinity]'")),
+    ("genome-string", _BAD_EVAL.format("genome = '[\"a\"]'")),
+    ("genome-number", _BAD_EVAL.format("genome = '0.5'")),
+    ("genome-null", _BAD_EVAL.format("genome = 'null'")),
+    ("genome-bool", _BAD_EVAL.format("genome = '[true]'")),
+    ("genome-not-its-key", _BAD_EVAL.format("genome = '[0.123456]'")),
+    ("ok-five", _BAD_EVAL.format("ok = 5")),
+    ("objectives-text", _BAD_EVAL.format("objectives = '{\"wetted_surface\": \"big\"}'")),
+    ("objectives-list", _BAD_EVAL.format("objectives = '[1, 2]'")),
+    ("generation-negative", _BAD_EVAL.format("generation = -4")),
+    ("rng-bad-json", _BAD_GEN.format("rng_state = '{\"bit'", 1)),
+    ("rng-string", _BAD_GEN.format("rng_state = '\"abc\"'", 1)),
+    ("rng-empty", _BAD_GEN.format("rng_state = '{}'", 0)),
+    ("rng-text-state", _BAD_GEN.format("rng_state = json_set(rng_state, '$.state.state', 'x')", 1)),
+    ("rng-other-seed", _BAD_GEN.format("rng_state = json_set(rng_state, '$.state.state', 12345)", 0)),
+    ("population-not-keys", _BAD_GEN.format("population = '[1, 2]'", 1)),
+    ("meta-settings-bad-json", "UPDATE meta SET value = '{' WHERE key = 'settings'"),
+    ("meta-format", "UPDATE meta SET value = 'something else' WHERE key = 'format'"),
+    ("no-evaluations-table", "DROP TABLE evaluations"),
+]
+
+
+@pytest.mark.parametrize("cid, sql", BAD_ARCHIVES, ids=[c[0] for c in BAD_ARCHIVES])
+def test_bad_archive_on_resume(cid, sql, small_run, case_dir, capsys) -> None:
+    import shutil
+    import sqlite3
+
+    from hullblend.optimise.archive import ARCHIVE_NAME
+
+    study, run = small_run
+    shutil.copytree(run, case_dir / "run")
+    con = sqlite3.connect(case_dir / "run" / ARCHIVE_NAME)
+    with con:
+        assert con.execute(sql).rowcount != 0 or sql.startswith("DROP")
+    con.close()
+    spoiled = (case_dir / "run" / ARCHIVE_NAME).read_bytes()
+    line = _check_refused(_optimise(study, case_dir, "--resume"), ARCHIVE_NAME, case_dir, capsys)
+    assert (case_dir / "run" / ARCHIVE_NAME).read_bytes() == spoiled, "the archive was changed"
+    assert "Error" not in line.split(":")[0]
+
+
+#: Seakeeping sizes beyond the section solver's limits: (--freq-nd N, --sections, --segments, the product named).
+SEAKEEPING_SIZES: list[tuple[int, int, int, str]] = [
+    (36, 200, 100, "--sections x --segments^2 = 200 x 100^2"),
+    (3, 51, 100, "--sections x --segments^2 = 51 x 100^2"),
+    (1000, 200, 20, "--freq-nd N x --sections x --segments^2 = 1000 x 200 x 20^2"),
+    (1000, 21, 50, "--freq-nd N x --sections x --segments^2 = 1000 x 21 x 50^2"),
+]
+
+
+@pytest.mark.parametrize("n_freq, n_sections, n_segments, named", SEAKEEPING_SIZES)
+def test_seakeeping_size_limits(n_freq, n_sections, n_segments, named) -> None:
+    """The combined size check the seakeeping command applies before allocating: one line with the formula and
+    the limit; the default size and the largest accepted products pass."""
+    from hullblend.cli._common import check_seakeeping_size, error_message
+    from hullblend.errors import HullInputError
+
+    with pytest.raises(HullInputError) as exc:
+        check_seakeeping_size(n_freq, n_sections, n_segments)
+    line = error_message(exc.value)
+    assert line.startswith(named) and "\n" not in line and "limit" in line
+    check_seakeeping_size(36, 20, 20)
+    check_seakeeping_size(1, 200, 50)  # 500 000: the memory limit itself
+    check_seakeeping_size(500, 200, 20)  # 40 000 000 < 50 000 000
+
+
+def test_archive_case_count() -> None:
+    """The study, flag and archive cases add to the suite's count (issue 15)."""
+    assert len(BAD_STUDIES) + len(BAD_STUDY_FILES) + len(BAD_OPTIMISE_FLAGS) + len(BAD_ARCHIVES) >= 80

@@ -31,6 +31,7 @@ checkout, and in ``hullblend/_studies`` of an installed wheel (:func:`studies_di
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import tomllib
@@ -70,6 +71,10 @@ __all__ = [
     "round_genome",
     "genome_key",
 ]
+
+
+#: Largest study file read, bytes: a study is a few kB of settings; the TOML parser holds the whole text.
+MAX_STUDY_BYTES = 1_000_000
 
 
 def studies_dir() -> Path:
@@ -223,15 +228,63 @@ class Study:
                 out.append((lab, round_genome(g)))
         return out
 
+    def _parent_geometry(self) -> list[str]:
+        """SHA-256 of each parent's grid and waterline, in the order of :attr:`parents`."""
+        return [hashlib.sha256(np.ascontiguousarray(h.points).tobytes() + repr(h.waterline_z).encode()).hexdigest()
+                for h in load_parents(self.parents)]
+
     def fingerprint(self) -> str:
         """SHA-256 of everything that changes an evaluation (not the GA settings), for the archive."""
         payload = {k: v for k, v in self.raw.items() if k not in ("ga", "name", "description")}
         # the parents' geometry too: a changed parent file invalidates the archived evaluations
-        payload["parent_geometry"] = [
-            hashlib.sha256(np.ascontiguousarray(h.points).tobytes() + repr(h.waterline_z).encode()).hexdigest()
-            for h in load_parents(self.parents)]
+        payload["parent_geometry"] = self._parent_geometry()
         text = json.dumps(payload, sort_keys=True, default=str)
         return hashlib.sha256(text.encode()).hexdigest()
+
+    def settings(self) -> dict[str, Any]:
+        """Every validated setting that changes the run's results, flat: dotted study key -> JSON value.
+
+        The values are the validated ones (defaults filled in), so writing a default out changes
+        nothing. Left out: ``name``, ``description`` and ``ga.generations`` (more generations
+        extend a run: its first generations are the same), and whatever is not a study key
+        (workers, scheduler, progress bar). ``hull.parent_geometry[i]`` is the SHA-256 of parent
+        i's grid. The archive stores this dict; ``--resume`` compares it key by key
+        (:meth:`~hullblend.optimise.archive.Archive.check_settings`).
+        """
+        labels = self.parent_labels or self.parents
+        ga = {k: v for k, v in dataclasses.asdict(self.ga).items() if k != "generations"}
+        tree = {
+            "plugins": list(self.plugins),
+            "hull": {"parents": list(self.parents), "base": self.base, "fix": self.fix, "length": self.length,
+                     "volume": self.volume, "refine": list(self.refine),
+                     "parent_geometry": dict(zip(labels, self._parent_geometry()))},
+            "blend": {**{labels[self.parents.index(p)]: {"value": list(f)} for p, f in self.fixed_factors.items()},
+                      **{g.name[len("blend."):]: {"min": g.low, "max": g.high}
+                         for g in self.genes if g.name.startswith("blend.")}},
+            "vessel": {**self.vessel, **{g.name: {"min": g.low, "max": g.high}
+                                         for g in self.genes if not g.name.startswith("blend.")}},
+            "condition": self.condition,
+            "objectives": [{"kind": o.kind, "name": o.name, "direction": o.direction, **o.options}
+                           for o in self.objectives],
+            "constraints": self.constraints,
+            "ga": ga,
+        }
+        return _flat(json.loads(json.dumps(tree, default=str)))
+
+
+def _flat(value: Any, key: str = "") -> dict[str, Any]:
+    """A nested JSON value as {dotted key: leaf}; tables give ``a.b``, arrays of tables ``a[i].b``."""
+    if isinstance(value, dict):
+        out: dict[str, Any] = {}
+        for k, v in value.items():
+            out.update(_flat(v, f"{key}.{k}" if key else str(k)))
+        return out
+    if isinstance(value, list) and value and all(isinstance(v, dict) for v in value):
+        out = {}
+        for i, v in enumerate(value):
+            out.update(_flat(v, f"{key}[{i}]"))
+        return out
+    return {key: value}
 
 
 # ---------------------------------------------------------------------- loading
@@ -256,12 +309,19 @@ def load_study(path: str | Path | None = None, overrides: dict[str, Any] | None 
         A missing or unreadable file, bad TOML, or any invalid key (the message names it).
     """
     p = default_study_path() if path is None else Path(path)
+    if p.is_dir():
+        raise HullInputError(f"study '{p}': is a folder, not a study file")
     if not p.is_file():
         raise HullInputError(f"study '{p}': no such file")
+    if p.stat().st_size > MAX_STUDY_BYTES:
+        raise HullInputError(f"study '{p}': {p.stat().st_size} bytes, more than a study file's limit of "
+                             f"{MAX_STUDY_BYTES} (a study is a few kB of settings)")
     try:
         data = tomllib.loads(p.read_text(encoding="utf-8"))
     except tomllib.TOMLDecodeError as exc:
         raise HullInputError(f"study '{p}': not valid TOML ({exc})") from None
+    except RecursionError:
+        raise HullInputError(f"study '{p}': not valid TOML (arrays or tables nested too deep)") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise HullInputError(f"study '{p}': cannot be read ({exc})") from None
     return study_from_dict(data, source=str(p), base_dir=p.parent, overrides=overrides)
