@@ -83,3 +83,16 @@ def test_negative_gm_allowed_is_flagged(capsys):
     d = _json(capsys, ["seakeeping", "series64", "--fn", "0.3", "--heading", "90", "--kg", "30",
                        "--allow-negative-gm", "--json"] + FAST)
     assert d["gm_t"] < 0 and all(d["lateral_flagged"]) and all(d["flagged"])
+
+
+@pytest.mark.parametrize("argv, named", [
+    (["--freq-nd", "0.5:4:1000", "--sections", "200"], "--freq-nd N x --sections x --segments^2"),
+    (["--sections", "200", "--segments", "100"], "--sections x --segments^2"),
+    (["--freq-nd", "0.5:4:700", "--sections", "100", "--headings", "0:180:4"], "--freq-nd N x --sections"),
+])
+def test_the_command_checks_the_section_solver_size(capsys, argv, named):
+    """The combined size check (hullblend.hydrodynamics.check_strip_size) runs before anything is solved; a
+    sweep counts up to twice the frequencies (its shared solve)."""
+    assert main(["seakeeping", "wigley", "--fn", "0.3"] + argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and named in err[0]
