@@ -190,6 +190,10 @@ def _run(args: argparse.Namespace) -> int:
     hull = load_hull_arg(args.hull)
     freq = parse_range(args.freq_nd, "--freq-nd")
     check_seakeeping_size(freq.size, args.sections, args.segments)
+    if args.headings is not None:  # the sweep's shared solve: at most REUSE_GRID x the frequencies
+        from ..seakeeping.evaluation import REUSE_GRID
+
+        check_seakeeping_size(REUSE_GRID * freq.size, args.sections, args.segments)
     sea = parse_sea(args.sea) if args.sea is not None else None
     positions = _positions(args.positions)
     if args.sections < 1:
@@ -254,14 +258,12 @@ def _sweep(args: argparse.Namespace, hull, freq, interaction: str, kxx: float, k
            points: list) -> list[dict]:
     """``--headings``: the peak RAOs (and sea-state values at the first point) per heading; ``--polar``."""
     from ..seakeeping import seakeeping_headings
-    from ..seakeeping.evaluation import REUSE_GRID
     from ..seastate import lateral_statistics
 
     text = args.headings
     headings = (list(parse_range(text, "--headings", MAX_HEADINGS)) if ":" in text
                 else _positions(text, "--headings"))
-    # the sweep's section solve: the union of the headings' encounter frequencies, at most REUSE_GRID x the grid
-    check_seakeeping_size(REUSE_GRID * freq.size, args.sections, args.segments)
+
     resps = seakeeping_headings(
         hull, args.fn, headings, s_over_l=args.s_over_l, freq_nd=freq, kyy=args.kyy, lcg=args.lcg, kg=args.kg,
         interaction=interaction, n_sections=args.sections, n_segments=args.segments, lid=not args.no_lid,
