@@ -80,14 +80,8 @@ def _wetted_quads(hull: Hull) -> tuple[np.ndarray, np.ndarray]:
     return verts, faces
 
 
-def capytaine_coefficients(hull: Hull, separation: float | None, freq_nd, rho: float = RHO, g: float = G,
-                           heading_deg: float = 180.0):
-    """Heave/pitch added mass, damping and wave excitation of the whole vessel by Capytaine (zero speed).
-
-    Mesh: the hull's own grid below the waterline (quads), the mirrored twin at y = -S/2 for a catamaran,
-    a waterline lid from ``Mesh.generate_lid`` against irregular frequencies; rigid-body dofs about the CG
-    (LCB, waterline height of the VCB). Returns a dict of arrays over ``freq_nd``.
-    """
+def import_capytaine():
+    """The capytaine module (the test is skipped without it), its logging kept off the root logger."""
     import logging
 
     root_handlers = list(logging.root.handlers)
@@ -96,14 +90,33 @@ def capytaine_coefficients(hull: Hull, separation: float | None, freq_nd, rho: f
     # later log records in this process (e.g. a CLI test's --json) do not land on standard output
     logging.root.handlers[:] = root_handlers
     logging.getLogger("capytaine").setLevel(logging.WARNING)
-    hs = hydrostatics(hull, rho=rho)
-    verts, faces = _wetted_quads(hull)
+    return cpt
+
+
+def capytaine_mesh(verts: np.ndarray, faces: np.ndarray, separation: float | None, draft: float):
+    """Capytaine mesh of a monohull, or of the catamaran (the demihull at y = +S/2 and its mirror at -S/2),
+    from quads (verts with z = 0 at the waterline, faces ordered for outward normals), and its waterline lid
+    (``Mesh.generate_lid`` just below z = 0)."""
+    cpt = import_capytaine()
     mesh = cpt.Mesh(verts, faces, name="demihull")
     if separation is not None:
         mesh = cpt.Mesh(verts + [0.0, separation / 2, 0.0], faces, name="port")
         mir = verts * np.array([1.0, -1.0, 1.0]) - [0.0, separation / 2, 0.0]
         mesh = mesh.join_meshes(cpt.Mesh(mir, faces[:, ::-1], name="starboard"))
-    lid = mesh.generate_lid(z=-1e-3 * hs.draft)
+    return mesh, mesh.generate_lid(z=-1e-3 * draft)
+
+
+def capytaine_coefficients(hull: Hull, separation: float | None, freq_nd, rho: float = RHO, g: float = G,
+                           heading_deg: float = 180.0):
+    """Heave/pitch added mass, damping and wave excitation of the whole vessel by Capytaine (zero speed).
+
+    Mesh: the hull's own grid below the waterline (quads), the mirrored twin at y = -S/2 for a catamaran,
+    a waterline lid from ``Mesh.generate_lid`` against irregular frequencies; rigid-body dofs about the CG
+    (LCB, waterline height of the VCB). Returns a dict of arrays over ``freq_nd``.
+    """
+    cpt = import_capytaine()
+    hs = hydrostatics(hull, rho=rho)
+    mesh, lid = capytaine_mesh(*_wetted_quads(hull), separation, hs.draft)
     cg = (hs.lcb, 0.0, hs.vcb)
     body = cpt.FloatingBody(mesh=mesh, lid_mesh=lid, dofs=cpt.rigid_body_dofs(only=["Heave", "Pitch"], rotation_center=cg),
                             center_of_mass=cg)
@@ -185,13 +198,113 @@ def write_capytaine_cache(path: Path = CAPY_CSV) -> None:
             w.writerow([r[0]] + [f"{v:.6g}" for v in r[1:]])
 
 
-def read_capytaine_cache(case: str) -> dict[str, np.ndarray]:
-    """The cached Capytaine results of one case ("monohull" or "catamaran")."""
-    lines = [ln for ln in CAPY_CSV.read_text().splitlines() if not ln.startswith("#")]
+def _read_cache(path: Path, case: str) -> dict[str, np.ndarray]:
+    """The columns of one case of a cache CSV (comment lines start with #)."""
+    lines = [ln for ln in path.read_text().splitlines() if not ln.startswith("#")]
     rd = list(csv.DictReader(lines))
     sel = [r for r in rd if r["case"] == case]
     return {k: np.array([float(r[k]) for r in sel]) for k in rd[0] if k != "case"}
 
+
+def read_capytaine_cache(case: str) -> dict[str, np.ndarray]:
+    """The cached Capytaine results of one case ("monohull" or "catamaran")."""
+    return _read_cache(CAPY_CSV, case)
+
+
+
+# ------------------------------------------------- Capytaine, sway-roll-yaw
+CAPY_LATERAL_CSV = DATA / "seakeeping_capytaine_series64_lateral.csv"
+#: the lateral cache: Series 64 parent (Hudson et al. 2001's catamaran), monohull and S/L 0.2, 0.4
+CAPY_LATERAL_FREQ_ND = tuple(np.linspace(1.0, 5.0, 9))
+CAPY_LATERAL_CASES = (("monohull", None), ("catamaran-s0.2", 0.2), ("catamaran-s0.4", 0.4))
+CAPY_LATERAL_HEADINGS = (90.0, 120.0)
+CAPY_LATERAL_MESH = (30, 16)  # hull_panels cuts and girth panels per hull
+_LATERAL_DOFS = (("Sway", 2), ("Roll", 4), ("Yaw", 6))
+
+
+def capytaine_lateral_coefficients(hull: Hull, separation: float | None, freq_nd, headings=CAPY_LATERAL_HEADINGS,
+                                   rho: float = RHO, g: float = G, mesh_size=CAPY_LATERAL_MESH):
+    """Sway, roll and yaw added mass, damping and wave excitation of the whole vessel by Capytaine (zero speed).
+
+    Mesh: :func:`hullblend.panels.hull_panels` of the (demi)hull (``mesh_size`` = cuts, girth panels; its
+    projected quads, z from the waterline), mirrored for a catamaran, with the waterline lid
+    (:func:`capytaine_mesh`); rigid-body dofs Sway, Roll, Yaw about G = (LCB, 0, VCB), the strip theory's
+    default G. Returns ``A{i}{j}``/``B{i}{j}`` (force i, motion j; i, j in 2, 4, 6) and, per heading h,
+    the complex ``F{i}_{h}`` (Froude-Krylov + diffraction, capytaine's e^{-i omega t}) over ``freq_nd``.
+    """
+    from hullblend.panels import hull_panels
+
+    cpt = import_capytaine()
+    from capytaine.bem.airy_waves import froude_krylov_force
+
+    hs = hydrostatics(hull, rho=rho)
+    quads = np.asarray(hull_panels(hull, *mesh_size).corners) - [0.0, 0.0, hull.waterline_z]
+    verts = quads.reshape(-1, 3)
+    mesh, lid = capytaine_mesh(verts, np.arange(verts.shape[0]).reshape(-1, 4), separation, hs.draft)
+    cg = (hs.lcb, 0.0, hs.vcb - hull.waterline_z)
+    body = cpt.FloatingBody(mesh=mesh, lid_mesh=lid, center_of_mass=cg,
+                            dofs=cpt.rigid_body_dofs(only=[d for d, _ in _LATERAL_DOFS], rotation_center=cg))
+    solver = cpt.BEMSolver()
+    omega = np.asarray(freq_nd, float) * math.sqrt(g / hs.length_wl)
+    out = {f"{c}{i}{j}": np.zeros(omega.size) for c in "AB" for _, i in _LATERAL_DOFS for _, j in _LATERAL_DOFS}
+    out.update({f"F{i}_{h:g}": np.zeros(omega.size, complex) for h in headings for _, i in _LATERAL_DOFS})
+    for n, w in enumerate(omega):
+        for dof, j in _LATERAL_DOFS:
+            res = solver.solve(cpt.RadiationProblem(body=body, radiating_dof=dof, omega=w, rho=rho, g=g))
+            for idof, i in _LATERAL_DOFS:
+                out[f"A{i}{j}"][n] = res.added_masses[idof]
+                out[f"B{i}{j}"][n] = res.radiation_dampings[idof]
+        for h in headings:  # capytaine's wave_direction: propagation angle from +x, as our heading
+            prob = cpt.DiffractionProblem(body=body, wave_direction=math.radians(h), omega=w, rho=rho, g=g)
+            dif, fk = solver.solve(prob), froude_krylov_force(prob)
+            for idof, i in _LATERAL_DOFS:
+                out[f"F{i}_{h:g}"][n] = dif.forces[idof] + fk[idof]
+    out["omega"] = omega
+    out["n_panels"] = mesh.nb_faces
+    out["n_lid"] = lid.nb_faces
+    return out
+
+
+def write_capytaine_lateral_cache(path: Path = CAPY_LATERAL_CSV) -> None:
+    """Run Capytaine on the Series 64 monohull and its catamarans (lateral modes) and write the cache CSV."""
+    import capytaine as cpt
+
+    hull = load_parent("series64")
+    length = hydrostatics(hull).length_wl
+    rows, info = [], []
+    keys = [f"{c}{i}{j}" for _, i in _LATERAL_DOFS for _, j in _LATERAL_DOFS for c in "AB"]
+    forces = [f"F{i}_{h:g}" for h in CAPY_LATERAL_HEADINGS for _, i in _LATERAL_DOFS]
+    for case, s_over_l in CAPY_LATERAL_CASES:
+        c = capytaine_lateral_coefficients(hull, None if s_over_l is None else s_over_l * length,
+                                           CAPY_LATERAL_FREQ_ND)
+        info.append(f"{case}: {c['n_panels']} hull panels + {c['n_lid']} lid panels")
+        for n, fnd in enumerate(CAPY_LATERAL_FREQ_ND):
+            rows.append([case, fnd] + [c[k][n] for k in keys]
+                        + [v for f in forces for v in (c[f][n].real, c[f][n].imag)])
+    with open(path, "w", newline="") as fh:
+        fh.write(f"# Source: capytaine {cpt.__version__} (3D BEM, deep water, zero speed, Delhommeau Green function, "
+                 "waterline lid from Mesh.generate_lid), produced by "
+                 "tests/test_seakeeping_validation.py::write_capytaine_lateral_cache "
+                 "(python tests/test_seakeeping_validation.py --write-capytaine-lateral).\n")
+        fh.write(f"# Hull: hullblend parent series64 (L {length:.4g} m), mesh hullblend.panels.hull_panels "
+                 f"{CAPY_LATERAL_MESH[0]} cuts x {CAPY_LATERAL_MESH[1]} girth panels per hull; catamarans at "
+                 "S/L 0.2 and 0.4 (centreline spacing, Hudson et al. 2001). " + "; ".join(info) + ".\n")
+        fh.write("# Whole vessel, SI, about G = (LCB, 0, VCB); rho 1025, g 9.81; A_ij/B_ij force i due to motion j "
+                 "(2 sway +y port, 4 roll about +x, 6 yaw about +z); F{i}_{heading} complex exciting force "
+                 "(Froude-Krylov + diffraction) per unit wave amplitude in capytaine's e^{-i omega t}, "
+                 "wave_direction = heading (90: beam seas from starboard).\n")
+        w = csv.writer(fh)
+        w.writerow(["case", "freq_nd"] + keys + [f"{f}_{p}" for f in forces for p in ("re", "im")])
+        for r in rows:
+            w.writerow([r[0]] + [f"{v:.7g}" for v in r[1:]])
+
+
+def read_capytaine_lateral_cache(case: str) -> dict[str, np.ndarray]:
+    """The cached lateral Capytaine results of one case (:data:`CAPY_LATERAL_CASES`), forces complex."""
+    out = _read_cache(CAPY_LATERAL_CSV, case)
+    for k in [k for k in out if k.endswith("_re")]:
+        out[k[:-3]] = out.pop(k) + 1j * out.pop(k[:-3] + "_im")
+    return out
 
 
 # ========================================================= vs Capytaine
@@ -335,3 +448,6 @@ def test_convergence_20x20_within_two_percent_of_fine_mesh(parent, fn, s_over_l,
 if __name__ == "__main__" and "--write-capytaine" in sys.argv:
     write_capytaine_cache()
     print(CAPY_CSV.read_text())
+if __name__ == "__main__" and "--write-capytaine-lateral" in sys.argv:
+    write_capytaine_lateral_cache()
+    print(CAPY_LATERAL_CSV.read_text())
