@@ -21,6 +21,7 @@ from test_hydrodynamics import read_csv, rectangle, semicircle
 from hullblend.conventions import GRAVITY as G
 from hullblend.conventions import RHO_SEA_WATER as RHO
 from hullblend.hydrodynamics import section_coefficients
+from hullblend.seakeeping import seakeeping
 from hullblend.seakeeping.excitation import mode_excitation
 
 SECTION_MODES = ("sway", "heave", "roll")
@@ -140,3 +141,85 @@ def test_exciting_force_equals_haskind_far_field(shape):
             np.testing.assert_allclose(np.abs(f[:, j]), far[:, j, side], rtol=rtol[j], err_msg=SECTION_MODES[j])
         if shape == "asymmetric":
             assert np.all(np.abs(np.abs(f[:, [0, 2]]) / far[:, [0, 2], 1 - side] - 1) > 0.07)
+
+
+# ============================================================ exact symmetries
+SYM_FREQ = np.linspace(1.0, 4.0, 6)
+MODES_VERTICAL = ("heave", "pitch")
+MODES_LATERAL = ("sway", "roll", "yaw")
+
+
+def _complex(r, mode: str) -> np.ndarray:
+    return np.asarray(getattr(r, f"{mode}_complex"))
+
+
+def _rel(a: np.ndarray, b: np.ndarray) -> float:
+    """max |a - b| over max |b|."""
+    return float(np.max(np.abs(a - b)) / np.max(np.abs(b)))
+
+
+@pytest.fixture(scope="module")
+def wigley_hull():
+    """Journee's modified Wigley (tests/hulls.py), the demihull of the symmetry tests at speed."""
+    from hulls import wigley
+
+    return wigley()
+
+
+def test_catamaran_heave_pitch_unchanged_by_the_lateral_set(wigley_hull):
+    """A catamaran of mirror-image demihulls is symmetric about its centreplane: heave-pitch and sway-roll-yaw
+    uncouple, so solving the lateral set beside them (120 deg, Fn 0.3, S/L 0.3) leaves the heave and pitch
+    (complex) as they are without it, to round-off (1e-12; measured 1.4e-16)."""
+    kw = dict(s_over_l=0.3, heading_deg=120.0, freq_nd=SYM_FREQ, roll_damping=0.05)
+    with_lateral = seakeeping(wigley_hull, 0.3, lateral=True, **kw)
+    without = seakeeping(wigley_hull, 0.3, lateral=False, **kw)
+    assert with_lateral.lateral and not without.lateral
+    for mode in MODES_VERTICAL:
+        assert _rel(_complex(with_lateral, mode), _complex(without, mode)) < 1e-12, mode
+    assert np.max(np.abs(_complex(with_lateral, "roll"))) > 0.01  # the roll is there (rad per m of wave)
+
+
+@pytest.mark.parametrize("s_over_l", [None, 0.3])
+def test_head_seas_give_no_lateral_motion(wigley_hull, s_over_l):
+    """Heading 180 deg with the lateral set solved: sway, roll and yaw vanish to round-off (1e-12 of the heave;
+    measured exactly 0 for the catamaran and the monohull at Fn 0.3)."""
+    r = seakeeping(wigley_hull, 0.3, s_over_l=s_over_l, heading_deg=180.0, freq_nd=SYM_FREQ, lateral=True,
+                   roll_damping=0.05)
+    scale = np.max(np.abs(r.heave_complex))
+    for mode in MODES_LATERAL:
+        assert np.max(np.abs(_complex(r, mode))) < 1e-12 * scale, mode
+
+
+@pytest.mark.parametrize("s_over_l", [None, 0.3])
+def test_mirrored_headings_mirror_the_motions(wigley_hull, s_over_l):
+    """Headings beta and 360 - beta are mirror images in the centreplane (y -> -y): heave and pitch equal,
+    sway, roll and yaw change sign (complex, phases to the wave crest at G), Fn 0.3, beta 120 / 240 deg, to
+    round-off (1e-12; measured <= 9e-15)."""
+    kw = dict(s_over_l=s_over_l, freq_nd=SYM_FREQ, lateral=True, roll_damping=0.05)
+    a = seakeeping(wigley_hull, 0.3, heading_deg=120.0, **kw)
+    b = seakeeping(wigley_hull, 0.3, heading_deg=240.0, **kw)
+    for mode in MODES_VERTICAL:
+        assert _rel(_complex(b, mode), _complex(a, mode)) < 1e-12, mode
+    for mode in MODES_LATERAL:
+        assert _rel(-_complex(b, mode), _complex(a, mode)) < 1e-12, mode
+
+
+@pytest.mark.parametrize("s_over_l", [None, 0.3])
+def test_fore_aft_symmetric_hull_swaps_bow_and_stern_seas(s_over_l):
+    """Zero speed, a fore-aft symmetric hull with G amidships (the standard Wigley of tests/hulls.py: its strip
+    sections mirror exactly; Journee's modified grid does not, its cosine-spaced stations are cut
+    0.6 % asymmetrically): headings beta and 180 - beta are mirror images in x -> -x, so heave, sway and roll
+    are equal and pitch and yaw change sign (60 / 120 deg), and 0 / 180 deg swap heave (equal) and pitch
+    (sign), to round-off (1e-12; measured <= 2.1e-15)."""
+    from hulls import wigley
+
+    hull = wigley(form="standard")
+    kw = dict(s_over_l=s_over_l, freq_nd=SYM_FREQ, lateral=True, roll_damping=0.05)
+    for beta in (60.0, 0.0):
+        a = seakeeping(hull, 0.0, heading_deg=beta, **kw)
+        b = seakeeping(hull, 0.0, heading_deg=180.0 - beta, **kw)
+        assert abs(a.lcg) < 1e-12
+        for mode, sign in (("heave", 1), ("pitch", -1), ("sway", 1), ("roll", 1), ("yaw", -1)):
+            if beta == 0.0 and mode in MODES_LATERAL:
+                continue
+            assert _rel(sign * _complex(b, mode), _complex(a, mode)) < 1e-12, (beta, mode)
