@@ -21,6 +21,7 @@ from test_hydrodynamics import read_csv, rectangle, semicircle
 from hullblend.conventions import GRAVITY as G
 from hullblend.conventions import RHO_SEA_WATER as RHO
 from hullblend.hydrodynamics import section_coefficients
+from hullblend.hydrostatics import hydrostatics
 from hullblend.seakeeping import seakeeping
 from hullblend.seakeeping.excitation import mode_excitation
 
@@ -223,3 +224,169 @@ def test_fore_aft_symmetric_hull_swaps_bow_and_stern_seas(s_over_l):
             if beta == 0.0 and mode in MODES_LATERAL:
                 continue
             assert _rel(sign * _complex(b, mode), _complex(a, mode)) < 1e-12, (beta, mode)
+
+
+# ============================================================ vs Capytaine (3D BEM, zero speed)
+# Agreement reached, strip theory 20 x 20 with the lid, scheme S2 for the catamarans (the default), against the
+# Capytaine cache (its header: series64, 481 panels per hull + lid). Metric per coefficient: the RMS over the
+# frequencies of (strip - Capytaine) / max |Capytaine| (relative errors are meaningless where a coefficient is
+# small: the 2D sway, roll and yaw damping in long waves, w sqrt(L/g) <= 2, is 1.3-60 times the 3D value, which
+# vanishes faster as the waves outgrow the hull), and the relative difference at that maximum. The catamarans
+# leave out the frequencies at the 2D twin's antisymmetric gap resonances (w sqrt(L/g) 4.5-5.3 at S/L 0.2,
+# 3.4-3.6 and 5.0-5.1 at S/L 0.4, where the strip-integrated 2D coefficients spike and change sign; the 3D
+# flow spreads the resonance, as Southampton SSR 93 finds: "two and three dimensional methods also
+# overestimate the effect of standing waves formed between the hulls").
+# Measured RMS (monohull / S/L 0.2 / S/L 0.4):
+#   A22 0.014/0.022/0.022  B22 0.019/0.040/0.020  A44 0.021/0.041/0.064  B44 0.031/0.066/0.089
+#   A24 0.012/0.071/0.121  B24 0.021/0.039/0.060  A66 0.065/0.084/0.078  B66 0.079/0.171/0.079
+#   A26 0.060/0.083/0.071  B26 0.075/0.112/0.075  A46 0.130/0.214/0.286  B46 0.470/0.511/0.397 (not asserted)
+# and at the maximum: A22 -0.3/-0.5/+5.3 %, B22 +2.2/-5.6/-3.1 %, A44 +1.1/+0.4/+8.5 %, B44 +4.4/+4.2/+12.6 %.
+# B46, the roll-yaw damping coupling, is small and its 2D value (int xi b24 dx) is not the 3D one: reported only.
+CAPY_TOLERANCE = {  # coefficient: RMS tolerance (as above); sway and roll 10 %, couplings 15 %, yaw 20 %, A46 35 %
+    "A22": 0.10, "B22": 0.10, "A44": 0.10, "B44": 0.10, "A24": 0.15, "B24": 0.15,
+    "A66": 0.20, "B66": 0.20, "A26": 0.20, "B26": 0.20, "A46": 0.35,
+}
+CAPY_PEAK_TOLERANCE = 0.15  # A22, B22, A44, B44 at the frequency of their largest |Capytaine| value
+GAP_RESONANCES = {None: (), 0.2: (4.5, 5.0), 0.4: (3.5, 5.0)}
+
+
+def _capytaine_case(case: str):
+    from test_seakeeping_validation import read_capytaine_lateral_cache
+
+    return read_capytaine_lateral_cache(case)
+
+
+@pytest.fixture(scope="module")
+def series64():
+    from hullblend.parents import load_parent
+
+    return load_parent("series64")
+
+
+def _capy_cases():
+    from test_seakeeping_validation import CAPY_LATERAL_CASES
+
+    return CAPY_LATERAL_CASES
+
+
+@pytest.mark.parametrize("case, s_over_l", _capy_cases())
+def test_series64_lateral_coefficients_vs_capytaine(series64, case, s_over_l):
+    """Sway, roll and yaw added mass and damping of the Series 64 monohull and catamarans (S/L 0.2, 0.4) vs
+    Capytaine at zero speed, w sqrt(L/g) 1-5 (the block comment above: metric, exclusions, measured figures)."""
+    c = _capytaine_case(case)
+    r = seakeeping(series64, 0.0, s_over_l=s_over_l, heading_deg=90.0, freq_nd=c["freq_nd"], lateral=True)
+    keep = ~np.isin(np.round(c["freq_nd"], 6), GAP_RESONANCES[s_over_l])
+    for key, tol in CAPY_TOLERANCE.items():
+        strip = np.asarray(r.coefficients["B44_potential" if key == "B44" else key])[keep]
+        ref = c[key][keep]
+        peak = int(np.argmax(np.abs(ref)))
+        rms = np.sqrt(np.mean(((strip - ref) / abs(ref[peak])) ** 2))
+        assert rms < tol, (case, key, rms)
+        if key in ("A22", "B22", "A44", "B44"):
+            assert strip[peak] == pytest.approx(ref[peak], rel=CAPY_PEAK_TOLERANCE), (case, key)
+
+
+def capytaine_motions(c: dict, r, heading_deg: float) -> np.ndarray:
+    """Sway, roll and yaw (complex, per unit wave amplitude, capytaine's e^{-i omega t}) from Capytaine's cached
+    coefficients and exciting forces with the strip theory's mass, inertias, roll restoring C44 = rho g V GM_T
+    and its added roll damping ``B44_extra`` (the same B44 added in both codes):
+    ``[-w^2 (M + A) - i w (B + B_extra) + C] eta = F``."""
+    mass = np.diag([r.mass, r.roll_inertia, r.yaw_inertia])
+    restoring = np.zeros((3, 3))
+    restoring[1, 1] = G * r.mass * r.gm_t
+    eta = np.zeros((r.omega.size, 3), complex)
+    for f, w in enumerate(r.omega):
+        a = np.array([[c[f"A{i}{j}"][f] for j in (2, 4, 6)] for i in (2, 4, 6)])
+        b = np.array([[c[f"B{i}{j}"][f] for j in (2, 4, 6)] for i in (2, 4, 6)])
+        b[1, 1] += r.coefficients["B44_extra"][f]
+        force = np.array([c[f"F{i}_{heading_deg:g}"][f] for i in (2, 4, 6)])
+        eta[f] = np.linalg.solve(-(w**2) * (mass + a) - 1j * w * b + restoring, force)
+    return eta
+
+
+@pytest.mark.parametrize("heading", [90.0, 120.0])
+@pytest.mark.parametrize("case, s_over_l", _capy_cases())
+def test_series64_roll_and_sway_rao_vs_capytaine(series64, case, s_over_l, heading):
+    """Roll RAO |eta4|/(kA) and sway RAO |eta2|/A at 90 and 120 deg, zero speed, 5 % of critical roll damping
+    added (the strip theory's B44_extra added to Capytaine's B44 too), vs Capytaine's coefficients and forces in
+    the same equations (:func:`capytaine_motions`): within 0.05 + 5 %. Measured: the monohull's roll peak at
+    90 deg, w sqrt(L/g) 3.5, 5.14 vs 5.23 (-1.8 %); elsewhere the roll within 0.035 (S/L 0.2, 120 deg,
+    w sqrt(L/g) 3: 0.460 vs 0.425); the sway within 0.049 (S/L 0.4, 120 deg, 4.0: 0.090 vs 0.139) away from
+    the 2D gap resonances (:data:`GAP_RESONANCES`; S/L 0.4, 120 deg, 3.5: 0.10 vs 0.045).
+    The yaw RAO is asserted for the monohull only (0.05 + 5 %, measured <= 0.006): the catamaran's yaw
+    moment lacks the demihulls' surge forces (strip theory has no surge), whose lever +-S/2 cancels much of
+    the sway forces' yaw moment on a wide catamaran (3D Froude-Krylov, long waves, 120 deg: -21 % of the
+    x f2 part at S/L 0.2, -82 % at S/L 0.4), so the strip theory's long-wave yaw RAO at 120 deg is 8 %
+    (S/L 0.2) and 44 % (S/L 0.4) above Capytaine's."""
+    c = _capytaine_case(case)
+    r = seakeeping(series64, 0.0, s_over_l=s_over_l, heading_deg=heading, freq_nd=c["freq_nd"], lateral=True,
+                   roll_damping=0.05)
+    eta = capytaine_motions(c, r, heading)
+    k = r.wave_number
+    keep = ~np.isin(np.round(c["freq_nd"], 6), GAP_RESONANCES[s_over_l])
+    checks = [(r.roll_rao, np.abs(eta[:, 1]) / k), (r.sway_rao[keep], np.abs(eta[keep, 0]))]
+    if s_over_l is None:
+        checks.append((r.yaw_rao, np.abs(eta[:, 2]) / k))
+    for strip, ref in checks:
+        assert np.all(np.abs(strip - ref) <= 0.05 + 0.05 * ref), np.c_[strip, ref]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case, freq", [("monohull", (2.5, 4.0)), ("catamaran-s0.4", (3.0,))])
+def test_capytaine_lateral_cache_is_reproducible(series64, case, freq):
+    """Re-run Capytaine (the cache's mesh and settings) at two frequencies of the monohull and one of the S/L 0.4
+    catamaran: every cached coefficient and |F| at 90 and 120 deg within 1e-3 relative (of the coefficient's
+    largest magnitude over the row's coefficients of its kind, for the near-zero couplings)."""
+    from test_seakeeping_validation import CAPY_LATERAL_CASES, capytaine_lateral_coefficients
+
+    s_over_l = dict(CAPY_LATERAL_CASES)[case]
+    length = hydrostatics(series64).length_wl
+    new = capytaine_lateral_coefficients(series64, None if s_over_l is None else s_over_l * length, freq)
+    cache = _capytaine_case(case)
+    for j, fnd in enumerate(freq):
+        i = int(np.argmin(np.abs(cache["freq_nd"] - fnd)))
+        for kind in ("A", "B", "F"):
+            keys = [k for k in cache if k[0] == kind and k != "freq_nd"]
+            scale = max(abs(cache[k][i]) for k in keys)
+            for k in keys:
+                assert abs(new[k][j] - cache[k][i]) <= 1e-3 * scale, (case, fnd, k)
+
+
+# ============================================================ catamaran roll natural frequency
+@pytest.mark.parametrize("s_over_l, kxx_over_l", [(0.2, 0.11), (0.4, 0.20)])
+def test_catamaran_roll_natural_frequency_vs_hand_estimate(series64, s_over_l, kxx_over_l):
+    """Series 64 catamaran (Hudson et al. 2001's S/L and k44), 90 deg, zero speed, 1 % of critical roll damping
+    added, scheme S0 (without interaction the twin's antisymmetric heave, its roll, has the heave added mass of
+    the symmetric one; with S2 the gap waves differ). Hand estimate: omega_n = sqrt(C44 / (I44 + A44)) with
+    C44 = rho g [2 I_T + 2 A_wp (S/2)^2] (KG at the VCB: GM_T = BM_T of the pair, the demihull's own transverse
+    second moment I_T and the parallel-axis term), I44 = m (k44)^2 and A44 = (S/2)^2 A33 + 2 A44,mono (the
+    catamaran's heave added mass, both hulls, at the lever S/2, and each demihull's own roll added mass about
+    G's height), solved for omega = omega_n over the strip theory's A33(omega). The roll resonance, the peak
+    of |eta4| / |F4| (the roll per unit roll moment), lies within 10 % of it (measured: w sqrt(L/g) 4.40 vs
+    4.41 at S/L 0.2, 4.65 vs 4.65 at S/L 0.4); at S/L 0.4 the roll RAO has its peak there too (4.65), at S/L
+    0.2 the roll moment per wave slope falls 4.5 times from long waves to the resonance and the RAO has no
+    peak (it falls from 1.01 at w sqrt(L/g) 2 to 0.73 at 4.4); the potential roll damping, radiated by the
+    demihulls' heave, is 15 % of critical there."""
+    hs = hydrostatics(series64)
+    length = hs.length_wl
+    fnd = np.arange(3.0, 6.0001, 0.05)
+    kw = dict(heading_deg=90.0, freq_nd=fnd, lateral=True)
+    r = seakeeping(series64, 0.0, s_over_l=s_over_l, interaction="none", kxx_m=kxx_over_l * length,
+                   roll_damping=0.01, **kw)
+    mono = seakeeping(series64, 0.0, **kw)
+    half = 0.5 * s_over_l * length
+    c44 = RHO * G * 2 * (hs.bm_t * hs.volume + hs.waterplane_area * half**2)
+    i44 = 2 * RHO * hs.volume * (kxx_over_l * length) ** 2
+    a44 = half**2 * np.asarray(r.coefficients["A33"]) + 2 * np.asarray(mono.coefficients["A44"])
+    gap = fnd - np.sqrt(c44 / (i44 + a44)) * np.sqrt(length / G)
+    i = int(np.flatnonzero(np.diff(np.sign(gap)))[0])
+    estimate = fnd[i] - gap[i] * (fnd[i + 1] - fnd[i]) / (gap[i + 1] - gap[i])
+    transfer = np.abs(r.roll_complex) / np.asarray(r.coefficients["F4_abs"])
+    assert fnd[np.argmax(transfer)] == pytest.approx(estimate, rel=0.10)
+    assert c44 / (G * r.mass) == pytest.approx(r.gm_t, rel=1e-6)  # the hand GM_T is the strip theory's
+    rao = r.roll_rao
+    peaks = [fnd[j] for j in range(1, fnd.size - 1) if rao[j - 1] < rao[j] > rao[j + 1]]
+    if s_over_l == 0.4:
+        assert len(peaks) == 1 and peaks[0] == pytest.approx(estimate, rel=0.10)
+    else:
+        assert not peaks
