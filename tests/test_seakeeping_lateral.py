@@ -390,3 +390,55 @@ def test_catamaran_roll_natural_frequency_vs_hand_estimate(series64, s_over_l, k
         assert len(peaks) == 1 and peaks[0] == pytest.approx(estimate, rel=0.10)
     else:
         assert not peaks
+
+
+# ============================================================ Hudson et al. (2001): roll in oblique seas
+# Hudson, Molland, Price & Temarel (2001): Series 64 catamaran, Fn 0.65 (S/L 0.2) and 0.67 (S/L 0.4), headings
+# 150 and 120 deg, radii of gyration (their Table 2) k44 0.11 L / 0.20 L, k55 0.26 L, k66 0.28 L / 0.32 L. They
+# find a distinct measured roll resonance; their zero-speed (pulsating source) method puts a larger one at a
+# higher frequency, from antisymmetric standing waves between the hulls; the resonant roll is over-predicted at
+# S/L 0.2 (its frequency right) and under-predicted at S/L 0.4. Their figures' values are not in the text: the
+# comparison is qualitative (the report). Strip theory here, KG at the VCB, potential roll damping only:
+#   scheme "none": roll RAO peak at w_e sqrt(L/g) 4.25 (150 deg), 4.27 (120) at S/L 0.2, 4.49 / 4.33 at S/L 0.4,
+#   peak RAO 0.93 / 1.60 (S/L 0.2), 0.81 / 1.26 (S/L 0.4); the roll resonance (peak of |eta4|/|F4|) at 4.42 /
+#   4.40 (S/L 0.2), 4.66 / 4.73 (S/L 0.4); potential roll damping 15 % of critical there.
+#   scheme "auto": S3 (one-way) at some frequencies moves the S/L 0.2 RAO peak down to 3.04 / 3.07 (resonance
+#   3.78 / 3.77) and adds a second RAO peak at S/L 0.4 (2.94 / 2.78, RAO 0.64 / 1.05) below the same main
+#   peak (4.32 / 4.33).
+HUDSON_CASES = ((0.2, 0.65, 0.11, 0.28), (0.4, 0.67, 0.20, 0.32))  # S/L, Fn, k44/L, k66/L
+
+
+def _hudson_roll(series64, s_over_l, fn, k44, k66, heading, interaction="none"):
+    length = hydrostatics(series64).length_wl
+    r = seakeeping(series64, fn, s_over_l=s_over_l, heading_deg=heading, freq_nd=np.arange(0.4, 4.0001, 0.05),
+                   lateral=True, interaction=interaction, kyy=0.26, kzz=k66, kxx_m=k44 * length)
+    we = r.omega_e * np.sqrt(length / G)
+    return r, we, np.abs(r.roll_complex) / np.asarray(r.coefficients["F4_abs"])
+
+
+@pytest.mark.slow
+def test_hudson_catamaran_roll_resonance_moves_up_with_spacing(series64):
+    """What the physics makes certain of Hudson et al.'s configurations (scheme "none", block comment above):
+
+    1. The roll resonance, the peak of |eta4| / |F4| over the encounter frequency, is the same at 150 and
+       120 deg (within 5 %, the grids' w_e spacing): A44, B44 and C44 depend on w_e and not on the heading
+       (STF's roll added mass has no forward-speed term without the transom terms).
+    2. It lies higher at S/L 0.4 than at S/L 0.2: omega_n^2 = C44 / (I44 + A44) with C44 ~ rho g A_wp (S/2)^2
+       (GM_T 1.57 m, 6.11 m) and I44 = m k44^2 gives sqrt(C44 / I44) = sqrt(g GM_T) / k44 8.5 % higher at
+       S/L 0.4 (Hudson's k44 0.20 L vs 0.11 L); A44 ~ (S/2)^2 A33 adds alpha A33/m to I44/I44 with
+       alpha = (S/2 / k44)^2 = 0.83 (S/L 0.2), 1.0 (S/L 0.4), which lowers the S/L 0.4 frequency more but
+       keeps it the higher for any A33/m < 6 (A33/m is about 1 here). Measured: 4.42 / 4.40 (S/L 0.2),
+       4.66 / 4.73 (S/L 0.4), +5 %, +8 %.
+    3. The hand estimate sqrt(C44 / (I44 + A44)) at the resonance matches it within 10 % (measured <= 1.7 %)."""
+    peaks = {}
+    for s_over_l, fn, k44, k66 in HUDSON_CASES:
+        for heading in (150.0, 120.0):
+            r, we, transfer = _hudson_roll(series64, s_over_l, fn, k44, k66, heading)
+            j = int(np.argmax(transfer))
+            peaks[s_over_l, heading] = we[j]
+            c44 = G * r.mass * r.gm_t
+            omega_n = np.sqrt(c44 / (r.roll_inertia + r.coefficients["A44"][j])) * np.sqrt(r.length / G)
+            assert we[j] == pytest.approx(omega_n, rel=0.10)
+        assert peaks[s_over_l, 150.0] == pytest.approx(peaks[s_over_l, 120.0], rel=0.05)
+    for heading in (150.0, 120.0):
+        assert peaks[0.4, heading] > peaks[0.2, heading]
