@@ -226,6 +226,32 @@ def test_fore_aft_symmetric_hull_swaps_bow_and_stern_seas(s_over_l):
             assert _rel(sign * _complex(b, mode), _complex(a, mode)) < 1e-12, (beta, mode)
 
 
+@pytest.mark.parametrize("s_over_l", [None, 0.3])
+def test_lateral_forward_speed_terms_follow_stf(wigley_hull, s_over_l):
+    """Salvesen, Tuck & Faltinsen (1970), sway-roll-yaw table without the transom terms: at Fn 0.4 the speed
+    adds A26 = int xi a22 + (U/w^2) B22, A62 = int xi a22 - (U/w^2) B22, B26 = int xi b22 - U A22,
+    B62 = int xi b22 + U A22, A46 = int xi a42 + (U/w^2) B42, A64 = int xi a24 - (U/w^2) B24,
+    B46 = int xi b42 - U A42, B64 = int xi b24 + U A24, A66 = int xi^2 a22 + (U^2/w^2) A22,
+    B66 = int xi^2 b22 + (U^2/w^2) B22, and leaves A22 ... B44 as at zero speed (the integrals are the zero-speed
+    coefficients; in beam seas w_e = w0 at any speed, so the sections are the same). STF write a24 for a42
+    (reciprocity; the section solver's agree to 0.2 %). To round-off (1e-12; measured <= 5e-14)."""
+    kw = dict(s_over_l=s_over_l, heading_deg=90.0, freq_nd=SYM_FREQ, lateral=True)
+    c0 = seakeeping(wigley_hull, 0.0, **kw).coefficients
+    r = seakeeping(wigley_hull, 0.4, **kw)
+    u, w2 = r.speed, r.omega_e**2
+    expected = {
+        "A26": c0["A26"] + u / w2 * c0["B22"], "A62": c0["A62"] - u / w2 * c0["B22"],
+        "B26": c0["B26"] - u * c0["A22"], "B62": c0["B62"] + u * c0["A22"],
+        "A46": c0["A46"] + u / w2 * c0["B42"], "A64": c0["A64"] - u / w2 * c0["B24"],
+        "B46": c0["B46"] - u * c0["A42"], "B64": c0["B64"] + u * c0["A24"],
+        "A66": c0["A66"] + u**2 / w2 * c0["A22"], "B66": c0["B66"] + u**2 / w2 * c0["B22"],
+        **{k: c0[k] for k in ("A22", "B22", "A24", "B24", "A42", "B42", "A44", "B44")},
+    }
+    assert u > 0
+    for key, value in expected.items():
+        assert _rel(np.asarray(r.coefficients[key]), np.asarray(value)) < 1e-12, key
+
+
 # ============================================================ vs Capytaine (3D BEM, zero speed)
 # Agreement reached, strip theory 20 x 20 with the lid, scheme S2 for the catamarans (the default), against the
 # Capytaine cache (its header: series64, 481 panels per hull + lid). Metric per coefficient: the RMS over the
@@ -329,6 +355,31 @@ def test_series64_roll_and_sway_rao_vs_capytaine(series64, case, s_over_l, headi
         checks.append((r.yaw_rao, np.abs(eta[:, 2]) / k))
     for strip, ref in checks:
         assert np.all(np.abs(strip - ref) <= 0.05 + 0.05 * ref), np.c_[strip, ref]
+
+
+def _phase_difference_deg(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """|arg(a / b)| in degrees, in [0, 180]."""
+    return np.abs(np.degrees(np.angle(a / b)))
+
+
+@pytest.mark.parametrize("heading", [90.0, 120.0])
+@pytest.mark.parametrize("case, s_over_l", _capy_cases())
+def test_series64_lateral_phases_vs_capytaine(series64, case, s_over_l, heading):
+    """The signs of the lateral modes, which magnitudes cannot show: the phase of roll relative to sway (both
+    headings) and of yaw relative to sway (120 deg, monohull; in beam seas the yaw is nearly zero) against
+    Capytaine's (its e^{-i omega t} phases conjugated), in w sqrt(L/g) <= 2.5 (3.5 for the monohull), where
+    the motions are large and away from the catamarans' resonances: within 10 deg (measured <= 5 deg; a sign
+    error in roll or yaw would give 180 deg)."""
+    c = _capytaine_case(case)
+    r = seakeeping(series64, 0.0, s_over_l=s_over_l, heading_deg=heading, freq_nd=c["freq_nd"], lateral=True,
+                   roll_damping=0.05)
+    eta = np.conj(capytaine_motions(c, r, heading))
+    sel = c["freq_nd"] <= (3.5 if s_over_l is None else 2.5)
+    sway, roll, yaw = (np.asarray(v)[sel] for v in (r.sway_complex, r.roll_complex, r.yaw_complex))
+    ref = eta[sel]
+    assert np.all(_phase_difference_deg(roll / sway, ref[:, 1] / ref[:, 0]) < 10.0)
+    if s_over_l is None and heading == 120.0:
+        assert np.all(_phase_difference_deg(yaw / sway, ref[:, 2] / ref[:, 0]) < 10.0)
 
 
 @pytest.mark.slow
