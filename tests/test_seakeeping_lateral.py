@@ -14,6 +14,8 @@ References used (each test names its own and its tolerance):
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 from test_hydrodynamics import read_csv, rectangle, semicircle
@@ -22,8 +24,10 @@ from hullblend.conventions import GRAVITY as G
 from hullblend.conventions import RHO_SEA_WATER as RHO
 from hullblend.hydrodynamics import section_coefficients
 from hullblend.hydrostatics import hydrostatics
+from hullblend.panels import hull_panels
 from hullblend.seakeeping import seakeeping
-from hullblend.seakeeping.excitation import mode_excitation
+from hullblend.seakeeping.excitation import mode_excitation, surge_yaw_sectional
+from hullblend.sections import strip_sections
 
 SECTION_MODES = ("sway", "heave", "roll")
 
@@ -252,6 +256,45 @@ def test_lateral_forward_speed_terms_follow_stf(wigley_hull, s_over_l):
         assert _rel(np.asarray(r.coefficients[key]), np.asarray(value)) < 1e-12, key
 
 
+@pytest.mark.parametrize("s_over_l", [None, 0.2, 0.4])
+def test_froude_krylov_yaw_moment_vs_3d_pressure_integral(series64, s_over_l):
+    """The strip theory's Froude-Krylov yaw moment, ``int (xi f2 + m6) e^{-ik xi cos beta} dx`` (the sway forces'
+    moment and the surge forces' :func:`~hullblend.seakeeping.excitation.surge_yaw_sectional`), equals the 3D
+    integral ``-int_S p (x n2 - y n1) dS`` of the incident pressure over the Series 64 hull's panels
+    (:func:`hullblend.panels.hull_panels`, 60 x 24, mirrored for the catamaran), 120 deg, w sqrt(L/g) 1-4,
+    within 2 % (measured <= 1.1 %; 40 strips). Without m6 the catamaran's moment misses by 26-33 % (S/L 0.2)
+    and by up to a factor 14 (S/L 0.4, where the two parts nearly cancel): the largest miss asserted > 20 %."""
+    hs = hydrostatics(series64)
+    length, heading = hs.length_wl, 120.0
+    sep = None if s_over_l is None else s_over_l * length
+    k = np.array([1.0, 2.0, 3.0, 4.0]) ** 2 / length
+    cb, sb = math.cos(math.radians(heading)), math.sin(math.radians(heading))
+    sec = strip_sections(series64, 40, 20)
+    yn, zn = np.asarray(sec.y_nodes), np.asarray(sec.z_nodes)
+    p0, p1 = np.stack([yn[:, :-1], zn[:, :-1]], -1), np.stack([yn[:, 1:], zn[:, 1:]], -1)
+    t = p1 - p0
+    lengths = np.hypot(t[..., 0], t[..., 1])
+    normals = np.stack([t[..., 1], -t[..., 0]], -1) / np.where(lengths > 0, lengths, 1.0)[..., None]
+    no_potential = np.zeros((yn.shape[0], k.size, 1, lengths.shape[1]))
+    fk, _ = mode_excitation(no_potential, 0.5 * (p0 + p1), normals, lengths, np.sqrt(G * k), k, heading, RHO, G,
+                            ("sway",), sep)
+    xi = np.asarray(sec.x) - hs.lcb
+    phase = np.exp(-1j * k[None, :] * xi[:, None] * cb) * np.asarray(sec.dx)[:, None]
+    sway_part = np.sum(xi[:, None] * fk[..., 0] * phase, axis=0)
+    surge_part = np.sum(surge_yaw_sectional(yn, zn, k, heading, RHO, G, sep) * phase, axis=0)
+    mesh = hull_panels(series64, 60, 24)
+    c = np.asarray(mesh.centroids) - [hs.lcb, 0.0, series64.waterline_z]
+    n, area = np.asarray(mesh.normals), np.asarray(mesh.areas)
+    hulls = [(c, n)] if sep is None else [(c + [0, sep / 2, 0], n), (c * [1, -1, 1] - [0, sep / 2, 0], n * [1, -1, 1])]
+    moment = 0.0
+    for cc, nn in hulls:
+        p = RHO * G * np.exp(k[:, None] * cc[:, 2] - 1j * k[:, None] * (cc[:, 0] * cb + cc[:, 1] * sb))
+        moment = moment - np.sum(p * (cc[:, 0] * nn[:, 1] - cc[:, 1] * nn[:, 0]) * area, axis=1)
+    np.testing.assert_allclose(np.abs(sway_part + surge_part), np.abs(moment), rtol=0.02)
+    if s_over_l is not None:
+        assert np.max(np.abs(np.abs(sway_part) / np.abs(moment) - 1)) > 0.2
+
+
 # ============================================================ vs Capytaine (3D BEM, zero speed)
 # Agreement reached, strip theory 20 x 20 with the lid, scheme S2 for the catamarans (the default), against the
 # Capytaine cache (its header: series64, 481 panels per hull + lid). Metric per coefficient: the RMS over the
@@ -332,27 +375,44 @@ def capytaine_motions(c: dict, r, heading_deg: float) -> np.ndarray:
 
 @pytest.mark.parametrize("heading", [90.0, 120.0])
 @pytest.mark.parametrize("case, s_over_l", _capy_cases())
-def test_series64_roll_and_sway_rao_vs_capytaine(series64, case, s_over_l, heading):
-    """Roll RAO |eta4|/(kA) and sway RAO |eta2|/A at 90 and 120 deg, zero speed, 5 % of critical roll damping
-    added (the strip theory's B44_extra added to Capytaine's B44 too), vs Capytaine's coefficients and forces in
-    the same equations (:func:`capytaine_motions`): within 0.05 + 5 %. Measured: the monohull's roll peak at
-    90 deg, w sqrt(L/g) 3.5, 5.14 vs 5.23 (-1.8 %); elsewhere the roll within 0.035 (S/L 0.2, 120 deg,
-    w sqrt(L/g) 3: 0.460 vs 0.425); the sway within 0.049 (S/L 0.4, 120 deg, 4.0: 0.090 vs 0.139) away from
-    the 2D gap resonances (:data:`GAP_RESONANCES`; S/L 0.4, 120 deg, 3.5: 0.10 vs 0.045).
-    The yaw RAO is asserted for the monohull only (0.05 + 5 %, measured <= 0.006): the catamaran's yaw
-    moment lacks the demihulls' surge forces (strip theory has no surge), whose lever +-S/2 cancels much of
-    the sway forces' yaw moment on a wide catamaran (3D Froude-Krylov, long waves, 120 deg: -21 % of the
-    x f2 part at S/L 0.2, -82 % at S/L 0.4), so the strip theory's long-wave yaw RAO at 120 deg is 8 %
-    (S/L 0.2) and 44 % (S/L 0.4) above Capytaine's."""
+def test_series64_lateral_exciting_forces_vs_capytaine(series64, case, s_over_l, heading):
+    """|F2|, |F4| and |F6| (Froude-Krylov + diffraction, about G) at 90 and 120 deg vs Capytaine, zero speed,
+    RMS over the frequencies of (strip - Capytaine) / max |Capytaine| (the gap resonances left out as for the
+    coefficients): F2 and F4 within 0.10, F6 within 0.15. Measured (monohull / S/L 0.2 / S/L 0.4, 90 | 120 deg):
+    F2 0.005/0.017/0.017 | 0.021/0.030/0.083, F4 0.007/0.007/0.024 | 0.014/0.034/0.046,
+    F6 0.052/0.050/0.055 | 0.029/0.031/0.108 (the strip yaw moment 6-10 % high in long waves, a 3D end
+    effect). Without the surge forces' yaw moment (:func:`~hullblend.seakeeping.excitation.surge_yaw_sectional`)
+    the catamarans' F6 at 120 deg was 0.076 (S/L 0.2) and 0.222 (S/L 0.4)."""
+    c = _capytaine_case(case)
+    r = seakeeping(series64, 0.0, s_over_l=s_over_l, heading_deg=heading, freq_nd=c["freq_nd"], lateral=True)
+    keep = ~np.isin(np.round(c["freq_nd"], 6), GAP_RESONANCES[s_over_l])
+    for i, tol in ((2, 0.10), (4, 0.10), (6, 0.15)):
+        ref = np.abs(c[f"F{i}_{heading:g}"])[keep]
+        strip = np.asarray(r.coefficients[f"F{i}_abs"])[keep]
+        assert np.sqrt(np.mean(((strip - ref) / ref.max()) ** 2)) < tol, (case, heading, i)
+
+
+@pytest.mark.parametrize("heading", [90.0, 120.0])
+@pytest.mark.parametrize("case, s_over_l", _capy_cases())
+def test_series64_lateral_raos_vs_capytaine(series64, case, s_over_l, heading):
+    """Roll RAO |eta4|/(kA), sway RAO |eta2|/A and yaw RAO |eta6|/(kA) at 90 and 120 deg, zero speed, 5 % of
+    critical roll damping added (the strip theory's B44_extra added to Capytaine's B44 too), vs Capytaine's
+    coefficients and forces in the same equations (:func:`capytaine_motions`): within 0.05 + 5 %, sway and yaw
+    away from the 2D gap resonances (:data:`GAP_RESONANCES`; there at S/L 0.4, 120 deg, w sqrt(L/g) 3.5 the
+    sway is 0.10 vs 0.045 and the yaw 0.121 vs 0.049). Measured: the monohull's roll peak at 90 deg,
+    w sqrt(L/g) 3.5, 5.14 vs 5.23 (-1.8 %); elsewhere the roll within 0.060 (monohull, 120 deg, 3.5: 1.70 vs
+    1.76) and 0.032 for the catamarans (S/L 0.2, 120 deg, 3.0: 0.457 vs 0.425); the sway within 0.048 (S/L 0.4,
+    120 deg, 4.0: 0.091 vs 0.139, the tightest margin, 0.009); the yaw within 0.024 (S/L 0.4, 120 deg, 2.5:
+    0.118 vs 0.094). The catamarans' long-wave yaw at 120 deg (0.352 vs 0.351 at S/L 0.2, 0.267 vs 0.262 at
+    S/L 0.4, w sqrt(L/g) 1) needs the surge forces' yaw moment: without it 0.380 and 0.376 (+8 %, +44 %)."""
     c = _capytaine_case(case)
     r = seakeeping(series64, 0.0, s_over_l=s_over_l, heading_deg=heading, freq_nd=c["freq_nd"], lateral=True,
                    roll_damping=0.05)
     eta = capytaine_motions(c, r, heading)
     k = r.wave_number
     keep = ~np.isin(np.round(c["freq_nd"], 6), GAP_RESONANCES[s_over_l])
-    checks = [(r.roll_rao, np.abs(eta[:, 1]) / k), (r.sway_rao[keep], np.abs(eta[keep, 0]))]
-    if s_over_l is None:
-        checks.append((r.yaw_rao, np.abs(eta[:, 2]) / k))
+    checks = [(r.roll_rao, np.abs(eta[:, 1]) / k), (r.sway_rao[keep], np.abs(eta[keep, 0])),
+              (r.yaw_rao[keep], np.abs(eta[keep, 2]) / k[keep])]
     for strip, ref in checks:
         assert np.all(np.abs(strip - ref) <= 0.05 + 0.05 * ref), np.c_[strip, ref]
 
@@ -366,10 +426,10 @@ def _phase_difference_deg(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 @pytest.mark.parametrize("case, s_over_l", _capy_cases())
 def test_series64_lateral_phases_vs_capytaine(series64, case, s_over_l, heading):
     """The signs of the lateral modes, which magnitudes cannot show: the phase of roll relative to sway (both
-    headings) and of yaw relative to sway (120 deg, monohull; in beam seas the yaw is nearly zero) against
-    Capytaine's (its e^{-i omega t} phases conjugated), in w sqrt(L/g) <= 2.5 (3.5 for the monohull), where
-    the motions are large and away from the catamarans' resonances: within 10 deg (measured <= 5 deg; a sign
-    error in roll or yaw would give 180 deg)."""
+    headings) and of yaw relative to sway (120 deg; in beam seas the yaw is nearly zero) against Capytaine's
+    (its e^{-i omega t} phases conjugated), in w sqrt(L/g) <= 2.5 (3.5 for the monohull), where the motions
+    are large and away from the catamarans' resonances: within 10 deg (roll/sway, measured <= 1.6 deg) and
+    15 deg (yaw/sway, measured 5.1, 3.7, 8.8 deg); a sign error in roll or yaw would give 180 deg."""
     c = _capytaine_case(case)
     r = seakeeping(series64, 0.0, s_over_l=s_over_l, heading_deg=heading, freq_nd=c["freq_nd"], lateral=True,
                    roll_damping=0.05)
@@ -378,8 +438,8 @@ def test_series64_lateral_phases_vs_capytaine(series64, case, s_over_l, heading)
     sway, roll, yaw = (np.asarray(v)[sel] for v in (r.sway_complex, r.roll_complex, r.yaw_complex))
     ref = eta[sel]
     assert np.all(_phase_difference_deg(roll / sway, ref[:, 1] / ref[:, 0]) < 10.0)
-    if s_over_l is None and heading == 120.0:
-        assert np.all(_phase_difference_deg(yaw / sway, ref[:, 2] / ref[:, 0]) < 10.0)
+    if heading == 120.0:
+        assert np.all(_phase_difference_deg(yaw / sway, ref[:, 2] / ref[:, 0]) < 15.0)
 
 
 @pytest.mark.slow

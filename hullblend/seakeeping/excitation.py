@@ -34,6 +34,7 @@ __all__ = [
     "heave_pitch_force",
     "mode_excitation",
     "exciting_force",
+    "surge_yaw_sectional",
 ]
 
 
@@ -144,6 +145,20 @@ def sectional_excitation(
     return -rho * g * fk, 1j * np.asarray(omega0, float)[None, :] * h
 
 
+def _node_segments(y_nodes: np.ndarray, z_nodes: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Segment ends p0, p1 (n_sec, 1, n_seg, 2) of contours given by nodes, and n3 of the normal out of the hull.
+
+    Nodes starboard waterline -> keel -> port waterline: ``n = (t_z, -t_y) / |t|`` (0 on zero-length segments).
+    """
+    p = np.stack([np.asarray(y_nodes, float), np.asarray(z_nodes, float)], axis=-1)  # (ns, nn, 2)
+    p0, p1 = p[:, None, :-1, :], p[:, None, 1:, :]
+    t = p1 - p0
+    length = np.hypot(t[..., 0], t[..., 1])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        n3 = np.where(length > 0, -t[..., 0] / np.where(length > 0, length, 1.0), 0.0)
+    return p0, p1, n3
+
+
 def froude_krylov_sectional(
     y_nodes: np.ndarray, z_nodes: np.ndarray, k: np.ndarray, heading_deg: float, rho: float, g: float,
     separation: float | None = None,
@@ -172,12 +187,7 @@ def froude_krylov_sectional(
     -------
     ndarray, shape (n_sec, n_freq), complex.
     """
-    p = np.stack([np.asarray(y_nodes, float), np.asarray(z_nodes, float)], axis=-1)  # (ns, nn, 2)
-    p0, p1 = p[:, None, :-1, :], p[:, None, 1:, :]
-    t = p1 - p0
-    length = np.hypot(t[..., 0], t[..., 1])
-    with np.errstate(invalid="ignore", divide="ignore"):
-        n3 = np.where(length > 0, -t[..., 0] / np.where(length > 0, length, 1.0), 0.0)  # n = (t_z, -t_y)/|t|
+    p0, p1, n3 = _node_segments(y_nodes, z_nodes)
     fk, _ = _segment_integrals(p0, p1, np.zeros_like(n3), n3, None, k, heading_deg, separation)
     return -rho * g * fk
 
@@ -381,3 +391,59 @@ def exciting_force(
         xa, ha = transom
         force = force - rho * float(speed) * np.einsum("jm,fm->fj", q0 + float(xa) * q1, np.asarray(ha))
     return force
+
+
+def surge_yaw_sectional(
+    y_nodes: np.ndarray, z_nodes: np.ndarray, k: np.ndarray, heading_deg: float, rho: float, g: float,
+    separation: float | None = None, n_lid: int = 16,
+) -> np.ndarray:
+    """Sectional yaw moment of the Froude-Krylov surge force, per unit wave amplitude, N m/m (whole vessel).
+
+    The yaw moment ``M6 = -int_S p (x n2 - y n1) dS`` has, beside the sway forces' ``x f2`` of the strips, the
+    surge forces' ``int_S p y n1 dS = int_V y dp/dx dV`` (Gauss's theorem over the hull, closed by the
+    waterplane where n1 = 0): per unit length ``m6 = -i k cos beta rho g sum_sigma int_A Y e^{kz - ik Y sin beta} dA``
+    with the incident pressure of :func:`froude_krylov_sectional`, summed over the (demi)hull and, for a
+    catamaran, its mirror (Y = S/2 + y and -(S/2 + y)). Small for a monohull; for a catamaran the lever
+    +-S/2 makes it cancel much of the sway forces' yaw moment (Newman 1977 sec. 6.17: the Froude-Krylov
+    force of long waves is the pressure gradient over the volume, ``M6 ~ (int x^2 dV - int y^2 dV)``).
+    The area integral by the divergence theorem, ``int_A f dA = (1/k) [int_C f n3 dl + int_lid f dy]``
+    for ``f = Y e^{kz - ik Y sin beta}`` (d/dz f = k f; contour out of the hull, the waterline lid z = 0
+    from the starboard to the port end), the exponential exact on every segment with Y at its midpoint,
+    the lid by Gauss-Legendre. The factor e^{-ik xi cos beta} is not included.
+
+    Parameters
+    ----------
+    y_nodes, z_nodes, k, heading_deg, rho, g, separation
+        As for :func:`froude_krylov_sectional` (contour nodes, m; wave numbers > 0, rad/m; heading, deg;
+        density, kg/m^3; gravity, m/s^2; catamaran centre spacing, m).
+    n_lid : int
+        Gauss-Legendre points on the lid.
+
+    Returns
+    -------
+    ndarray, shape (n_sec, n_freq), complex.
+    """
+    kk = np.asarray(k, float)
+    sb = math.sin(math.radians(heading_deg))
+    sb = 0.0 if abs(sb) < TOL.seakeeping.head_seas_sine else sb
+    cb = math.cos(math.radians(heading_deg))
+    shift = 0.0 if separation is None else 0.5 * separation
+    y = np.asarray(y_nodes, float)
+    p0, p1, n3 = _node_segments(y_nodes, z_nodes)
+    y_mid = 0.5 * (p0[..., 0] + p1[..., 0]) + shift
+    gy, gw = np.polynomial.legendre.leggauss(n_lid)
+    ya, yb = y[:, 0] + shift, y[:, -1] + shift  # the lid, from the starboard to the port waterline end
+    y_lid = 0.5 * (ya + yb)[:, None] + 0.5 * (yb - ya)[:, None] * gy[None, :]  # (n_sec, n_lid)
+    kcol = kk[None, :, None]
+
+    def area_integral(sign: float) -> np.ndarray:  # int_A Y e^{kz - i sign k Y sin beta} dA, (n_sec, n_freq)
+        ex = _segment_exponential(p0, p1, kcol, sign * kcol * sb, shift)
+        contour = np.sum(y_mid * ex * n3, axis=-1)
+        lid = 0.5 * (yb - ya)[:, None] * np.sum(gw * y_lid[:, None, :] * np.exp(-1j * sign * kcol * sb
+                                                                                 * y_lid[:, None, :]), axis=-1)
+        return (contour + lid) / kk[None, :]
+
+    total = area_integral(1.0)
+    if separation is not None:
+        total = total - area_integral(-1.0)
+    return -1j * kk[None, :] * cb * rho * g * total

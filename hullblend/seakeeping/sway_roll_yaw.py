@@ -17,7 +17,9 @@ of mirror-image demihulls whatever their own shape). Salvesen, Tuck & Faltinsen 
   forward-speed terms and, when asked, the transom terms.
 - **Excitation** (:func:`hullblend.seakeeping.excitation.mode_excitation`, then
   :func:`~.excitation.exciting_force`): Froude-Krylov and diffraction (Haskind) sway force,
-  roll and yaw moments at any heading.
+  roll and yaw moments at any heading; the yaw moment also takes the Froude-Krylov surge
+  forces' lever y (:func:`~.excitation.surge_yaw_sectional`: for a catamaran, at +-S/2, it
+  cancels much of the sway forces' yaw moment).
 - **Equations** (:func:`hullblend.seakeeping.equations.solve_heave_pitch`, which solves any set):
   ``M = diag(m, I_xx, I_zz)``, restoring only in roll, ``C44 = rho g V GM_T`` with
   ``GM_T = KB + BM_T - KG`` of the whole vessel (BM_T about the centreline, parallel axes
@@ -37,7 +39,7 @@ import numpy as np
 
 from .condition import EncounterFrequencies, Vessel
 from .equations import solve_heave_pitch, supplemental_damping
-from .excitation import exciting_force, mode_excitation, outward_normals
+from .excitation import exciting_force, mode_excitation, outward_normals, surge_yaw_sectional
 from .strip import coefficient_table, lateral_levers, radiation_matrix, transom_section
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -61,6 +63,8 @@ class LateralSections:
     force_fk, force_h : (n_sec, n_freq, 2) the sectional Froude-Krylov force and diffraction term (sway, roll
         about G), without the factor e^{-ik xi cos beta}.
     flagged : (n_freq,) a section the solver flagged at that frequency.
+    yaw_fk : (n_sec, n_freq) the sectional yaw moment of the Froude-Krylov surge force (N m/m), without the
+        factor e^{-ik xi cos beta} (:func:`~.excitation.surge_yaw_sectional`).
     """
 
     added_mass: np.ndarray
@@ -68,6 +72,7 @@ class LateralSections:
     force_fk: np.ndarray
     force_h: np.ndarray
     flagged: np.ndarray
+    yaw_fk: np.ndarray | None = None
 
 
 def _about_g(z_g: float) -> np.ndarray:
@@ -109,6 +114,8 @@ def lateral_sections(
         added_mass=np.einsum("ji,sfjk,kl->sfil", r, a, r), damping=np.einsum("ji,sfjk,kl->sfil", r, b, r),
         force_fk=np.einsum("ji,sfj->sfi", r, fk), force_h=np.einsum("ji,sfj->sfi", r, h),
         flagged=np.any(np.asarray(hyd.flagged), axis=0),
+        yaw_fk=surge_yaw_sectional(vessel.sections.y_nodes, vessel.sections.z_nodes, freq.k, freq.heading_deg,
+                                   rho, g, vessel.separation),
     )
 
 
@@ -233,6 +240,8 @@ def lateral_motions(
         radiation_end, force_end = (x_a - body.lcg, m_a), (x_a - body.lcg, h_a)
     t = radiation_matrix(q0, q1, xi, sections.dx, m, w, freq.speed, radiation_end)
     force = exciting_force(q0, q1, fk, h, xi, sections.dx, w, freq.speed, rho, force_end)
+    if lateral.yaw_fk is not None:
+        force[:, 2] += np.einsum("s,sf->f", sections.dx, np.where(empty[..., 0], 0.0, lateral.yaw_fk * phase[..., 0]))
 
     mass = np.diag([body.mass, body.roll_inertia, body.yaw_inertia])
     c44, gm_t = roll_restoring(vessel, rho, g)
