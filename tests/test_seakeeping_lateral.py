@@ -74,8 +74,9 @@ def _vugts_nd(section: str, quantity: str, omega_nd: np.ndarray) -> np.ndarray:
 @pytest.mark.parametrize("section, quantity", [("circle", "F2"), ("rect2", "F2"), ("rect2", "F4")])
 def test_lateral_exciting_force_vs_vugts_1970(section, quantity):
     """Sway force (semicircle, rectangle B/d 2) and roll moment about the waterline centre (rectangle) in beam
-    seas vs Vugts (1970), measured, below omega sqrt(B/2g) = 0.9: within 10 % (digitised points, finite tank
-    depth; kh > 2 at these frequencies for Vugts' ~2 m deep tank, so deep-water theory holds to a few %).
+    seas vs Vugts (1970), measured, below omega sqrt(B/2g) = 0.9: within 10 % (digitised points; the tank's
+    finite depth, ~2 m, matters most in the longest waves, where the theory here is deep-water: there the
+    points agree within 3 %).
     Measured: circle F2 -0.3 %, +4.4 % (omega_nd 0.393, 0.559); rect2 F2 +3.0, +3.1 % (0.462, 0.642);
     rect2 F4 -2.4, +7.7, -0.3 % (0.462, 0.793, 1.124: F4 is kept at its short-wave point too)."""
     w_nd, ref = _vugts_points(section, quantity)
