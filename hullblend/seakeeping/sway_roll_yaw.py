@@ -17,7 +17,9 @@ of mirror-image demihulls whatever their own shape). Salvesen, Tuck & Faltinsen 
   forward-speed terms and, when asked, the transom terms.
 - **Excitation** (:func:`hullblend.seakeeping.excitation.mode_excitation`, then
   :func:`~.excitation.exciting_force`): Froude-Krylov and diffraction (Haskind) sway force,
-  roll and yaw moments at any heading.
+  roll and yaw moments at any heading; the yaw moment also takes the Froude-Krylov surge
+  forces' lever y (:func:`~.excitation.surge_yaw_sectional`: for a catamaran, at +-S/2, it
+  cancels much of the sway forces' yaw moment).
 - **Equations** (:func:`hullblend.seakeeping.equations.solve_heave_pitch`, which solves any set):
   ``M = diag(m, I_xx, I_zz)``, restoring only in roll, ``C44 = rho g V GM_T`` with
   ``GM_T = KB + BM_T - KG`` of the whole vessel (BM_T about the centreline, parallel axes
@@ -37,7 +39,7 @@ import numpy as np
 
 from .condition import EncounterFrequencies, Vessel
 from .equations import solve_heave_pitch
-from .excitation import exciting_force, mode_excitation, outward_normals
+from .excitation import exciting_force, mode_excitation, outward_normals, surge_yaw_sectional
 from .roll_damping import critical_roll_damping
 from .strip import coefficient_table, lateral_levers, one_way_lever, radiation_matrix, transom_section
 
@@ -64,6 +66,8 @@ class LateralSections:
     flagged : (n_freq,) a section the solver flagged at that frequency.
     one_way : (added mass, damping) of the twin wave's part (one-way scheme), each (n_sec, n_freq, 2, 2), or None.
     origin_x : (n_sec, n_freq) x of that wave's origin on the twin (NaN: none), or None.
+    yaw_fk : (n_sec, n_freq) the sectional yaw moment of the Froude-Krylov surge force (N m/m), without the
+        factor e^{-ik xi cos beta} (:func:`~.excitation.surge_yaw_sectional`).
     """
 
     added_mass: np.ndarray
@@ -73,6 +77,7 @@ class LateralSections:
     flagged: np.ndarray
     one_way: tuple[np.ndarray, np.ndarray] | None = None
     origin_x: np.ndarray | None = None
+    yaw_fk: np.ndarray | None = None
 
 
 def _about_g(z_g: float) -> np.ndarray:
@@ -119,6 +124,8 @@ def lateral_sections(
         added_mass=to_g(a), damping=to_g(b),
         force_fk=np.einsum("ji,sfj->sfi", r, fk), force_h=np.einsum("ji,sfj->sfi", r, h),
         flagged=np.any(np.asarray(hyd.flagged), axis=0), one_way=one_way, origin_x=hyd.origin_x,
+        yaw_fk=surge_yaw_sectional(vessel.sections.y_nodes, vessel.sections.z_nodes, freq.k, freq.heading_deg,
+                                   rho, g, vessel.separation),
     )
 
 
@@ -155,7 +162,7 @@ def extra_roll_damping(
     """Roll damping beyond potential flow added to B44, kg m^2/s per frequency.
 
     A fraction ``zeta`` of critical, ``2 zeta sqrt((I44 + A44) C44)`` (Pien & Lee's supplemental
-    damping; :func:`~.roll_damping.critical_roll_damping`), plus a viscous estimate when given
+    damping; :func:`~.roll_damping.critical_roll_damping`; zero where I44 + A44 <= 0), plus a viscous estimate when given
     (:mod:`.roll_damping`, Ikeda's components for a monohull).
 
     Parameters
@@ -175,8 +182,11 @@ def extra_roll_damping(
     -------
     ndarray, shape (n_freq,)
     """
-    extra = np.zeros(np.shape(a44)) if not fraction or c44 <= 0 else critical_roll_damping(
-        fraction, roll_inertia + np.asarray(a44, float), c44)
+    inertia = roll_inertia + np.asarray(a44, float)
+    positive = inertia > 0  # I44 + A44 may dip below 0 at a twin-gap resonance: no critical damping there
+    extra = np.zeros(np.shape(a44))
+    if fraction and c44 > 0:
+        extra = np.where(positive, critical_roll_damping(fraction, np.where(positive, inertia, 1.0), c44), 0.0)
     return extra if viscous is None else extra + np.asarray(viscous, float)
 
 
@@ -246,6 +256,8 @@ def lateral_motions(
         m_tw = lateral.one_way[0] - 1j * lateral.one_way[1] / w[None, :, None, None]
         t = t + one_way_lever(q0, q1, xi, sections.dx, m_tw, lateral.origin_x - body.lcg, w, freq.speed)
     force = exciting_force(q0, q1, fk, h, xi, sections.dx, w, freq.speed, rho, force_end)
+    if lateral.yaw_fk is not None:
+        force[:, 2] += np.einsum("s,sf->f", sections.dx, np.where(empty[..., 0], 0.0, lateral.yaw_fk * phase[..., 0]))
 
     mass = np.diag([body.mass, body.roll_inertia, body.yaw_inertia])
     c44, gm_t = roll_restoring(vessel, rho, g)
