@@ -247,7 +247,7 @@ def seakeeping_headings(
     grid = np.unique(np.concatenate([f.omega_solve for f in freqs]))
     interpolate = reuse == "interpolate" and grid.size > REUSE_GRID * fnd.size
     if interpolate:
-        grid = np.geomspace(grid[0], grid[-1], REUSE_GRID * fnd.size)
+        grid = np.geomspace(grid[0], grid[-1], int(round(REUSE_GRID * fnd.size)))
     hyd_all = _section_hydrodynamics(vessel, grid, freqs[0].speed, interaction, lid, rho, g, lateral=bool(lateral))
     settings = {
         "n_sections": n_sections, "n_segments": n_segments, "lid": bool(lid), "transom_terms": bool(transom_terms),
