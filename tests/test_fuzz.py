@@ -506,7 +506,7 @@ BAD_STUDIES: list[tuple[str, tuple[str, ...], str]] = [
     ("kg-bounds-1e300", ("s_over_l = 0.3 ", "kg = {min = 0.0, max = 1e300}\ns_over_l = 0.3 "), "vessel.kg.max"),
     ("kyy-inf", ("kyy = 0.25", "kyy = inf"), "vessel.kyy"),
     ("unknown-key", ("[ga]", "[ga]\npopulatoin = 8"), "ga.populatoin"),
-    ("interaction-unknown", ('interaction = "none"', 'interaction = "full"'), "condition.interaction"),
+    ("interaction-unknown", ('interaction = "auto"', 'interaction = "full"'), "condition.interaction"),
 ]
 #: Whole study files that are not a study: (case id, file name, bytes).
 BAD_STUDY_FILES: list[tuple[str, str, bytes]] = [

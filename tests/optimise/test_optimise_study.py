@@ -108,7 +108,7 @@ def test_default_study_is_valid():
     st = load_study(default_study_path())
     assert st.parent_labels == ("chine-transom", "bulb-wide", "bulb-deep")
     assert [o.kind for o in st.objectives] == ["peak_heave_acc", "peak_pitch_acc"]  # Doctors: both motions
-    assert st.multi_objective and st.condition["interaction"] == "none"
+    assert st.multi_objective and st.condition["interaction"] == "auto"  # issue 12: the scheme issue 11 provides
     assert load_study(None).fingerprint() == st.fingerprint()  # no study given: the same default
 
 
