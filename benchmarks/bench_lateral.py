@@ -7,6 +7,7 @@ On the ``series64`` parent as a catamaran at S/L 0.2 (and as a monohull), Fn 0.5
 (best of ``--repeat``, interleaved, load average printed):
 
 1. heave-pitch alone (``lateral=False``) against all modes (``lateral=True``): the ratio (goal <= 2);
+   all modes at 180 deg too (head seas: the highest encounter frequencies, the dearest section solve);
 2. a sweep of 7 headings (0, 30, ..., 180) by :func:`hullblend.seakeeping.seakeeping_headings`
    (section solutions shared; interpolated in omega_e when the headings' encounter frequencies
    number more than ``REUSE_GRID`` times the grid's) against one heading: the ratio (goal <= 3),
@@ -48,6 +49,8 @@ def main() -> None:
         seakeeping(hull, args.fn, heading_deg=120.0, lateral=True, **kw)  # warm the compiled kernels
         rounds = {"heave-pitch": functools.partial(seakeeping, hull, args.fn, heading_deg=120.0, lateral=False, **kw),
                   "six modes": functools.partial(seakeeping, hull, args.fn, heading_deg=120.0, lateral=True, **kw),
+                  "six modes 180": functools.partial(seakeeping, hull, args.fn, heading_deg=180.0, lateral=True,
+                                                     **kw),
                   "sweep 7": functools.partial(seakeeping_headings, hull, args.fn, HEADINGS, **kw),
                   "sweep 7 exact": functools.partial(seakeeping_headings, hull, args.fn, HEADINGS, reuse="exact",
                                                      **kw)}
@@ -62,7 +65,8 @@ def main() -> None:
         for name, t in best.items():
             print(f"  {name:14s} {t * 1e3:8.1f} ms")
         print(f"  six modes / heave-pitch           {best['six modes'] / best['heave-pitch']:.2f} (goal <= 2)")
-        print(f"  sweep of 7 headings / one heading {best['sweep 7'] / best['six modes']:.2f} (goal <= 3); "
+        print(f"  sweep of 7 headings / one heading {best['sweep 7'] / best['six modes']:.2f} (goal <= 3; against "
+              f"head seas, the widest encounter band, {best['sweep 7'] / best['six modes 180']:.2f}); "
               f"exact sweep {best['sweep 7 exact'] / best['six modes']:.2f}; 7 separate evaluations ~7")
         print(f"  section reuse: {results['sweep 7'][0].settings['section_reuse']}")
         errors = []

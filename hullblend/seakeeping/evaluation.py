@@ -28,7 +28,7 @@ from __future__ import annotations
 import dataclasses
 import logging
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -48,6 +48,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from ..hydrodynamics import SectionHydrodynamics
 
 __all__ = ["INTERACTIONS", "SCHEME_JUMP", "REUSE_GRID", "seakeeping", "seakeeping_headings", "hydrodynamics_at",
+           "section_interpolator",
            "schemes_used"]
 
 log = logging.getLogger("hullblend.seakeeping")
@@ -257,8 +258,9 @@ def seakeeping_headings(
             f"Ikeda (friction, eddy, lift, bilge keel) at a roll amplitude of {roll_amplitude_deg:g} deg"),
     }
     out = []
+    solutions_at = section_interpolator(hyd_all, interpolate)
     for freq in freqs:
-        hyd = hydrodynamics_at(hyd_all, freq.omega_solve, interpolate)
+        hyd = solutions_at(freq.omega_solve)
         motions = heave_pitch_motions(
             vessel, heave_sections(hyd, freq, vessel.n_hulls), freq, transom_terms=transom_terms,
             damping_fraction=supplemental_damping, rho=rho, g=g,
@@ -280,6 +282,10 @@ def seakeeping_headings(
     return tuple(out)
 
 
+_SPLINED = ("added_mass", "damping", "potential", "far_field", "one_way_added_mass", "one_way_damping",
+            "s0_added_mass", "s0_damping")
+
+
 def hydrodynamics_at(hyd: SectionHydrodynamics, omega: np.ndarray, interpolate: bool) -> SectionHydrodynamics:
     """The section solutions at the frequencies ``omega``: picked from ``hyd``'s, or spline-interpolated between them.
 
@@ -297,30 +303,40 @@ def hydrodynamics_at(hyd: SectionHydrodynamics, omega: np.ndarray, interpolate: 
     -------
     SectionHydrodynamics
     """
+    return section_interpolator(hyd, interpolate)(omega)
+
+
+def section_interpolator(
+    hyd: SectionHydrodynamics, interpolate: bool
+) -> Callable[[np.ndarray], SectionHydrodynamics]:
+    """:func:`hydrodynamics_at` for many frequency sets: the splines of ``hyd`` built once, evaluated per call."""
     grid = np.asarray(hyd.omega)[0]
-    target = np.asarray(omega, float)
+    flags = np.asarray(hyd.flagged)
     if not interpolate:
-        idx = np.searchsorted(grid, target)
-        pick = lambda a, axis=1: None if a is None else np.take(a, idx, axis=axis)  # noqa: E731
-        return dataclasses.replace(
-            hyd, omega=pick(hyd.omega), added_mass=pick(hyd.added_mass), damping=pick(hyd.damping),
-            potential=pick(hyd.potential), far_field=pick(hyd.far_field), flagged=pick(hyd.flagged),
-            scheme_weights=pick(hyd.scheme_weights, 2), one_way_added_mass=pick(hyd.one_way_added_mass),
-            one_way_damping=pick(hyd.one_way_damping), origin_x=pick(hyd.origin_x),
-            s0_added_mass=pick(hyd.s0_added_mass), s0_damping=pick(hyd.s0_damping))
+        def pick(target: np.ndarray) -> SectionHydrodynamics:
+            idx = np.searchsorted(grid, np.asarray(target, float))
+            take = lambda a, axis=1: None if a is None else np.take(a, idx, axis=axis)  # noqa: E731
+            return dataclasses.replace(hyd, omega=take(hyd.omega), flagged=take(hyd.flagged),
+                                       scheme_weights=take(hyd.scheme_weights, 2), origin_x=take(hyd.origin_x),
+                                       **{k: take(getattr(hyd, k)) for k in _SPLINED})
+
+        return pick
     from scipy.interpolate import CubicSpline
 
-    spline = lambda a, axis=1: None if a is None else CubicSpline(grid, a, axis=axis)(target)  # noqa: E731
-    hi = np.clip(np.searchsorted(grid, target), 1, grid.size - 1)
-    flags = np.asarray(hyd.flagged)
-    return dataclasses.replace(
-        hyd, omega=np.broadcast_to(target, (hyd.omega.shape[0], target.size)).copy(),
-        added_mass=spline(hyd.added_mass), damping=spline(hyd.damping), potential=spline(hyd.potential),
-        far_field=spline(hyd.far_field), flagged=flags[:, hi - 1] | flags[:, hi],
-        scheme_weights=None if hyd.scheme_weights is None else np.clip(spline(hyd.scheme_weights, 2), 0.0, 1.0),
-        one_way_added_mass=spline(hyd.one_way_added_mass), one_way_damping=spline(hyd.one_way_damping),
-        origin_x=None if hyd.origin_x is None else _nearest_origin(grid, hyd.origin_x, target),
-        s0_added_mass=spline(hyd.s0_added_mass), s0_damping=spline(hyd.s0_damping))
+    splines = {k: CubicSpline(grid, getattr(hyd, k), axis=1) for k in _SPLINED if getattr(hyd, k) is not None}
+    weights = None if hyd.scheme_weights is None else CubicSpline(grid, hyd.scheme_weights, axis=2)
+
+    def at(omega: np.ndarray) -> SectionHydrodynamics:
+        target = np.asarray(omega, float)
+        hi = np.clip(np.searchsorted(grid, target), 1, grid.size - 1)
+        return dataclasses.replace(
+            hyd, omega=np.broadcast_to(target, (hyd.omega.shape[0], target.size)).copy(),
+            flagged=flags[:, hi - 1] | flags[:, hi],
+            scheme_weights=None if weights is None else np.clip(weights(target), 0.0, 1.0),
+            origin_x=None if hyd.origin_x is None else _nearest_origin(grid, hyd.origin_x, target),
+            **{k: (splines[k](target) if k in splines else None) for k in _SPLINED})
+
+    return at
 
 
 def _nearest_origin(grid: np.ndarray, origin_x: np.ndarray, target: np.ndarray) -> np.ndarray:
