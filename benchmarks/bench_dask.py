@@ -12,7 +12,9 @@ evaluates the same N, interleaved and best of ``--repeats``, with
     process pool   :class:`PoolEvaluator`, 2 workers
     Dask           ``dask scheduler --host 127.0.0.1`` and two ``dask worker --nthreads 1`` programs,
                    reached with :func:`hullblend.optimise.cluster.connect` and warmed up by
-                   :func:`hullblend.optimise.cluster.prepare` (outside the timing)
+                   :func:`hullblend.optimise.cluster.prepare` (outside the timing); the genomes go in
+                   chunks (:func:`hullblend.optimise.cluster.chunk_bounds`), as ``hullblend optimise`` sends them
+    Dask, 1/task   the same cluster, one genome per task (``--per-genome``: the cost of not chunking)
 
 and prints evaluations per second, the efficiency rate / (2 r1) and rate / pool
 rate, the per-task overhead (no-op tasks through each evaluator's machinery),
@@ -60,10 +62,15 @@ def _draw(study, rng: np.random.Generator, n: int) -> list[np.ndarray]:
 
 
 def _timed(evaluator, study, genomes) -> float:
+    return _timed_busy(evaluator, study, genomes)[0]
+
+
+def _timed_busy(evaluator, study, genomes) -> tuple[float, float]:
+    """Wall time of evaluating ``genomes``, and the evaluations' own seconds summed (on whichever worker), s."""
     t0 = time.perf_counter()
-    n = sum(1 for _ in evaluator.imap(study, genomes))
-    assert n == len(genomes)
-    return time.perf_counter() - t0
+    busy = [r["elapsed"] for r in evaluator.imap(study, genomes)]
+    assert len(busy) == len(genomes)
+    return time.perf_counter() - t0, float(sum(busy))
 
 
 def _programs(folder: Path, n_workers: int) -> tuple[list[subprocess.Popen], Path]:
@@ -116,6 +123,7 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=2, help="interleaved repeats (best is kept)")
     ap.add_argument("--small", default="4,8,16", help="small populations timed for one generation")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--per-genome", action="store_true", help="also time Dask with one genome per task")
     args = ap.parse_args()
     study = load_study(args.study)
     rng = np.random.default_rng(args.seed)
@@ -134,21 +142,37 @@ def main() -> None:
             t0 = time.perf_counter()
             dk.prepare(study, code_fingerprint)
             print(f"Dask warm-up (identity check + one evaluation per worker): {time.perf_counter() - t0:.1f} s")
-            times: dict[str, list[tuple[float, str]]] = {"serial": [], "pool": [], "dask": []}
+            chunks = cluster.chunk_bounds(args.n, 2, dk.chunks_per_worker)
+            print(f"Dask chunks for {args.n} genomes on 2 workers: {len(chunks)} tasks of "
+                  f"{', '.join(str(b - a) for a, b in chunks)} genomes")
+            evaluators = [("serial", serial), ("pool", pool), ("dask", dk)]
+            if args.per_genome:
+                one = DaskEvaluator(client=client, chunks_per_worker=args.n)
+                one.prepare(study, code_fingerprint)
+                evaluators.append(("dask-1", one))
+            times: dict[str, list[tuple[float, str, float]]] = {name: [] for name, _ in evaluators}
             for r in range(args.repeats):
-                for name, ev in (("serial", serial), ("pool", pool), ("dask", dk)):
-                    times[name].append((_timed(ev, study, genomes), _load()))
-                    print(f"  repeat {r + 1} {name:<6} {times[name][-1][0]:7.2f} s  ({times[name][-1][1]})", flush=True)
+                for name, ev in evaluators:
+                    wall, busy = _timed_busy(ev, study, genomes)
+                    times[name].append((wall, _load(), busy))
+                    width = 1 if name == "serial" else 2
+                    print(f"  repeat {r + 1} {name:<6} {wall:7.2f} s  ({times[name][-1][1]}); evaluations "
+                          f"{busy:6.2f} s, idle or overhead {1e3 * (width * wall - busy) / len(genomes):6.1f} ms "
+                          "per genome per worker", flush=True)
             best = {k: min(v) for k, v in times.items()}
-            rate = {k: args.n / t for k, (t, _) in best.items()}
+            rate = {k: args.n / t for k, (t, _, _) in best.items()}
             print(f"\n{f'evaluator (N = {args.n})':<46} {'time [s]':>9} {'evals/s':>9}  load when measured")
             for k, label in (("serial", "1 worker in process (r1)"), ("pool", "process pool, 2 workers"),
-                             ("dask", "Dask, 2 dask-worker programs x 1 thread")):
-                print(f"{label:<46} {best[k][0]:9.2f} {rate[k]:9.3f}  {best[k][1]}")
+                             ("dask", "Dask, 2 dask-worker programs x 1 thread"),
+                             ("dask-1", "Dask, the same, one genome per task")):
+                if k in best:
+                    print(f"{label:<46} {best[k][0]:9.2f} {rate[k]:9.3f}  {best[k][1]}")
             print(f"2 x r1 = {2 * rate['serial']:.3f} evals/s")
-            print(f"efficiency Dask / (2 r1) = {100 * rate['dask'] / (2 * rate['serial']):.0f} %;  "
-                  f"Dask / pool = {100 * rate['dask'] / rate['pool']:.0f} %;  "
-                  f"pool / (2 r1) = {100 * rate['pool'] / (2 * rate['serial']):.0f} %")
+            for k in ("dask", "dask-1"):
+                if k in rate:
+                    print(f"efficiency {k} / (2 r1) = {100 * rate[k] / (2 * rate['serial']):.0f} %;  "
+                          f"{k} / pool = {100 * rate[k] / rate['pool']:.0f} %")
+            print(f"pool / (2 r1) = {100 * rate['pool'] / (2 * rate['serial']):.0f} %")
             n_noop = 400
             o_pool, o_dask = _noop_rate_pool(pool, n_noop), _noop_rate_dask(client, n_noop)
             rt = _round_trip_dask(client)
@@ -157,13 +181,14 @@ def main() -> None:
                   f"Dask {1e3 * o_dask:.2f} ms = {100 * o_dask / t_eval:.2f} % of one evaluation ({t_eval:.2f} s); "
                   f"Dask round trip of one task {1e3 * rt:.1f} ms")
             # a generation of P candidates on W = 2 workers is P t / W of work; Dask adds about one round trip rt
-            # and P (o_dask - o_pool) beyond the pool: relative to the work, a + b / P with
-            per_candidate = max(o_dask - o_pool, 0.0) * 2 / t_eval
+            # and, per candidate, o_dask x (its tasks / P) beyond the pool's o_pool: relative to the work, a + b / P
+            share = len(chunks) / args.n
+            per_candidate = max(o_dask * share - o_pool, 0.0) * 2 / t_eval
             per_generation = rt * 2 / t_eval
             p_star = per_generation / 0.1
             print(f"Dask's extra time over the pool, relative to a generation's work on 2 workers: "
-                  f"{100 * per_candidate:.1f} % + {100 * per_generation:.1f} % / P; the per-generation part "
-                  f"passes 10 % below P = {p_star:.1f}")
+                  f"{100 * per_candidate:.1f} % + {100 * per_generation:.1f} % / P ({len(chunks)} tasks for "
+                  f"{args.n} genomes); the per-generation part passes 10 % below P = {p_star:.1f}")
             print("\none generation of a small population (1 repeat):")
             for p in (int(x) for x in args.small.split(",") if x):
                 small = _draw(study, rng, p)

@@ -12,9 +12,15 @@ in this order and *before* the run folder or the archive is created:
                      imports, parent files and compiled kernels are ready before the GA's clock starts
     dashboard_link   the scheduler's dashboard address, when it runs one (needs ``bokeh`` there)
 
-(:func:`prepare` does the last three), and then, during the run, :func:`completed`
-yields the generation's tasks as they finish and ends the run (one line) when the
-scheduler has had no worker for ``timeout`` seconds.
+(:func:`prepare` does the last three). During the run a generation's genomes go
+out in chunks (:func:`chunk_bounds`: a few per worker, largest first, so every
+worker stays busy to the end at a few scheduler round trips per generation
+instead of one per genome), each evaluated by :func:`evaluate_chunk`, which
+first checks the hullblend of the worker it landed on: a worker that joined
+after the start check with other code evaluates nothing and is named and
+refused by the client. :func:`completed` yields the tasks as they finish and
+ends the run (one line) when the scheduler has had no worker for ``timeout``
+seconds, or is gone.
 
 Addresses and security are Dask's own: ``tcp://host:port`` or ``tls://host:port``
 (certificates from the Dask configuration, e.g. ``DASK_DISTRIBUTED__COMM__TLS__CA_FILE``,
@@ -29,6 +35,7 @@ from __future__ import annotations
 import sys
 import time
 from collections.abc import Callable, Iterator
+from concurrent.futures import CancelledError
 from pathlib import Path
 from typing import Any
 
@@ -36,8 +43,9 @@ import numpy as np
 
 from ..errors import HullInputError
 
-__all__ = ["DEFAULT_TIMEOUT", "POOL_BETTER_BELOW", "connect", "import_distributed", "worker_identity", "check_identities",
-           "check_workers", "completed", "warm_up", "dashboard_link", "note", "prepare"]
+__all__ = ["DEFAULT_TIMEOUT", "POOL_BETTER_BELOW", "CHUNKS_PER_WORKER", "connect", "import_distributed",
+           "worker_identity", "check_identities", "identity_mismatch", "check_workers", "chunk_bounds",
+           "evaluate_chunk", "cluster_gone", "completed", "warm_up", "dashboard_link", "note", "prepare"]
 
 #: Seconds to reach the scheduler, and again to wait for its first worker (``--scheduler-timeout``).
 DEFAULT_TIMEOUT = 30.0
@@ -46,6 +54,9 @@ DEFAULT_TIMEOUT = 30.0
 #: beyond the pool (2 shared cores, load 7-12); against 0.3-0.4 s per evaluation the per-generation part
 #: passes 10 % of a generation's work on 2 workers below P = 1-1.5: twice that, rounded up.
 POOL_BETTER_BELOW = 4
+#: Chunks per worker thread in a generation's first round (:func:`chunk_bounds`): the first chunk of each
+#: worker holds 1 / (CHUNKS_PER_WORKER x workers) of the genomes, the later ones shrink to a single genome.
+CHUNKS_PER_WORKER = 2
 
 
 def note(message: str) -> None:
@@ -148,11 +159,25 @@ def check_identities(client_id: dict[str, str], workers: dict[str, dict[str, str
         One line naming the worker, its version and fingerprint, and the client's.
     """
     for addr, wid in sorted(workers.items()):
-        if (wid.get("version"), wid.get("code")) != (client_id["version"], client_id["code"]):
-            raise HullInputError(
-                f"--scheduler: worker {addr} runs hullblend {wid.get('version')} (code {str(wid.get('code'))[:12]}, "
-                f"{wid.get('path')}), this client {client_id['version']} (code {client_id['code'][:12]}): "
-                "start every worker from the same hullblend")
+        why = identity_mismatch(client_id, addr, wid)
+        if why:
+            raise HullInputError(f"--scheduler: {why}: start every worker from the same hullblend")
+
+
+def identity_mismatch(client_id: dict[str, str], addr: str, wid: dict[str, str]) -> str | None:
+    """None when worker ``addr``'s identity ``wid`` is the client's, else the words naming both.
+
+    Parameters
+    ----------
+    client_id, wid : dict
+        :func:`worker_identity` of the client and of the worker.
+    addr : str
+        The worker's address.
+    """
+    if (wid.get("version"), wid.get("code")) == (client_id["version"], client_id["code"]):
+        return None
+    return (f"worker {addr} runs hullblend {wid.get('version')} (code {str(wid.get('code'))[:12]}, "
+            f"{wid.get('path')}), this client {client_id['version']} (code {client_id['code'][:12]})")
 
 
 def check_workers(client: Any, fingerprint: Callable[[], str]) -> dict[str, dict[str, str]]:
@@ -172,6 +197,72 @@ def check_workers(client: Any, fingerprint: Callable[[], str]) -> dict[str, dict
     workers = client.run(worker_identity, fingerprint)
     check_identities(worker_identity(fingerprint), workers)
     return workers
+
+
+def chunk_bounds(n: int, slots: int, per_slot: int = CHUNKS_PER_WORKER) -> list[tuple[int, int]]:
+    """Split ``n`` genomes, in order, into chunks for ``slots`` worker threads: guided self-scheduling.
+
+    Each chunk takes ``ceil(remaining / (per_slot * slots))`` genomes (Polychronopoulos & Kuck 1987), so the
+    chunks shrink from ``n / (per_slot slots)`` to one genome: few tasks (about ``per_slot slots ln(n)``), and
+    the last ones small enough to keep every worker busy to the end. Dask runs them in submission order.
+
+    Parameters
+    ----------
+    n : int
+        Genomes to evaluate (>= 0).
+    slots : int
+        Worker threads of the cluster (>= 1; values below are taken as 1).
+    per_slot : int
+        Chunks per thread in the first round (>= 1).
+
+    Returns
+    -------
+    list of (int, int)
+        ``(start, stop)`` index ranges covering ``range(n)`` in order.
+    """
+    div, bounds, lo = max(1, per_slot) * max(1, slots), [], 0
+    while lo < n:
+        size = max(1, -(-(n - lo) // div))
+        bounds.append((lo, lo + size))
+        lo += size
+    return bounds
+
+
+#: This process's :func:`worker_identity`, by worker address (computed once: it hashes the package's files).
+_IDENTITY: dict[str, dict[str, str]] = {}
+
+
+def evaluate_chunk(study: Any, genomes: list[list[float]], expected: dict[str, str] | None,
+                   fingerprint: Callable[[], str] | None) -> dict[str, Any]:
+    """The task a Dask worker runs: evaluate ``genomes`` in order, once its hullblend is the client's.
+
+    Parameters
+    ----------
+    study : Study
+    genomes : list of list of float
+        Rounded genomes, shape (n, n_genes).
+    expected : dict or None
+        The client's :func:`worker_identity`; None skips the check.
+    fingerprint : callable or None
+        :func:`hullblend.optimise.runner.code_fingerprint` (pickled by reference: the worker's own).
+
+    Returns
+    -------
+    dict
+        ``worker`` (address) and either ``records`` (one evaluation record per genome, in order) or, when
+        this worker's hullblend differs, ``refused`` (its identity) and nothing evaluated.
+    """
+    from distributed import get_worker
+
+    from .pipeline import evaluate
+
+    addr = get_worker().address
+    if expected is not None and fingerprint is not None:
+        if addr not in _IDENTITY:
+            _IDENTITY[addr] = worker_identity(fingerprint)
+        if identity_mismatch(expected, addr, _IDENTITY[addr]):
+            return {"worker": addr, "refused": _IDENTITY[addr]}
+    return {"worker": addr, "records": [evaluate(study, g) for g in genomes]}
 
 
 def _warm_task(study: Any, genome: list[float]) -> float:
@@ -203,42 +294,61 @@ def warm_up(client: Any, study: Any) -> dict[str, float]:
     return {a: f.result() for a, f in futs.items()}
 
 
-def completed(client: Any, futures: list[Any], timeout: float | None = None) -> Iterator[Any]:
-    """Yield ``futures`` as they finish; give up when the scheduler has had no worker for ``timeout`` s.
+_RESUME = "the archive keeps the evaluations done: start workers and run again with --resume"
+
+
+def cluster_gone(why: str) -> HullInputError:
+    """The one-line error that ends a run whose scheduler is gone (the archive keeps what was done)."""
+    return HullInputError(f"--scheduler: the Dask scheduler is gone ({why}); the archive keeps the evaluations "
+                          "done: start the cluster again and run with --resume")
+
+
+def completed(client: Any, pending: set[Any], timeout: float | None = None) -> Iterator[Any]:
+    """Yield the futures of ``pending`` as they finish; give up when the cluster has no worker or is gone.
 
     Dask moves the tasks of a lost worker to the others by itself; this only ends a
-    run whose cluster has lost *every* worker for longer than ``timeout`` (the archive
-    keeps what was done, ``--resume`` continues).
+    run whose cluster has lost *every* worker for longer than ``timeout``, or whose
+    scheduler is gone (the archive keeps what was done, ``--resume`` continues).
 
     Parameters
     ----------
     client : distributed.Client
-    futures : list of distributed.Future
+    pending : set of distributed.Future
+        Removed from the set as they are yielded; the caller may add futures between yields.
     timeout : float, optional
         Seconds without any worker (default :data:`DEFAULT_TIMEOUT`).
 
     Raises
     ------
     HullInputError
-        No worker for ``timeout`` s.
+        No worker for ``timeout`` s, or the scheduler unreachable.
     """
     distributed = import_distributed()
     timeout = DEFAULT_TIMEOUT if timeout is None else float(timeout)
-    pending, idle_since = set(futures), None
+    idle_since = None
     while pending:
         try:
-            done, pending = distributed.wait(pending, timeout=min(timeout, 5.0), return_when="FIRST_COMPLETED")
+            done, _ = distributed.wait(list(pending), timeout=min(timeout, 5.0), return_when="FIRST_COMPLETED")
         except TimeoutError:
-            if client.nthreads():
-                idle_since = None
-                continue
+            try:
+                if client.nthreads():
+                    idle_since = None
+                    continue
+            except (OSError, TimeoutError) as exc:
+                raise cluster_gone(_why(exc)) from None
             idle_since = time.monotonic() if idle_since is None else idle_since
             if time.monotonic() - idle_since >= timeout:
-                raise HullInputError(f"--scheduler: the scheduler has had no workers for {timeout:g} s; the archive "
-                                     "keeps the evaluations done: start workers and run again with --resume") from None
+                raise HullInputError(f"--scheduler: the scheduler has had no workers for {timeout:g} s; "
+                                     f"{_RESUME}") from None
             continue
+        except OSError as exc:  # the connection to the scheduler is lost
+            raise cluster_gone(_why(exc)) from None
+        except CancelledError:  # the client lost its scheduler and cancelled every task
+            raise cluster_gone("it cancelled the tasks") from None
         idle_since = None
-        yield from done
+        for f in done:
+            pending.discard(f)
+            yield f
 
 
 def dashboard_link(client: Any) -> str | None:

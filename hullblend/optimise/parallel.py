@@ -25,7 +25,7 @@ from ..errors import HullInputError
 from . import cluster
 from .pipeline import evaluate
 from .registry import import_plugins
-from .study import Study
+from .study import Study, genome_key, round_genome
 
 log = logging.getLogger(__name__)
 
@@ -129,6 +129,18 @@ class PoolEvaluator:
 class DaskEvaluator:
     """Dask distributed: a scheduler address, or a ``distributed.Client`` made by the caller.
 
+    A generation's genomes go out in chunks (:func:`hullblend.optimise.cluster.chunk_bounds`), each
+    one task; the records of a chunk come back together, in genome order. Faults:
+
+    - a worker lost mid-task: Dask runs the task again elsewhere (its records arrive once);
+    - a chunk whose workers keep dying (Dask's ``KilledWorker``): its genomes go again one per task, and a
+      genome that kills its workers when it runs alone is recorded as invalid, with one warning line naming
+      it and the last worker (one bad candidate never stops an optimisation);
+    - a worker that joined after :meth:`prepare` with other hullblend code evaluates nothing: one warning
+      line names it, it is retired from the cluster and its chunk goes to the others;
+    - no worker for ``timeout`` s, or the scheduler gone: one-line :class:`HullInputError` (exit 2 in the
+      CLI); the archive keeps every record received, ``--resume`` continues.
+
     Parameters
     ----------
     address : str, optional
@@ -140,38 +152,121 @@ class DaskEvaluator:
     timeout : float, optional
         Seconds to reach the scheduler, then to wait for a first worker, and the longest time
         without any worker during the run (default ``cluster.DEFAULT_TIMEOUT``).
+    chunks_per_worker : int, optional
+        Chunks per worker thread in a generation's first round (default ``cluster.CHUNKS_PER_WORKER``;
+        a value >= the population sends one genome per task).
     """
 
     name = "dask"
 
     def __init__(self, address: str | None = None, client: Any = None, *, scheduler_file: str | None = None,
-                 timeout: float | None = None) -> None:
+                 timeout: float | None = None, chunks_per_worker: int | None = None) -> None:
+        self.chunks_per_worker = cluster.CHUNKS_PER_WORKER if chunks_per_worker is None else int(chunks_per_worker)
         self._own = client is None
         self.client = cluster.connect(address, scheduler_file, timeout) if client is None else client
         self._timeout = timeout
+        self._identity: dict[str, str] | None = None
+        self._fingerprint: Callable[[], str] | None = None
+        self.refused: set[str] = set()
 
     def prepare(self, study: Study, fingerprint: Callable[[], str]) -> None:
-        """Before the first generation: :func:`hullblend.optimise.cluster.prepare` (check, warm up, notes)."""
+        """Before the first generation: :func:`hullblend.optimise.cluster.prepare` (check, warm up, notes).
+
+        From then on every task checks its worker's hullblend against this client's (late joiners too).
+        """
         cluster.prepare(self.client, study, fingerprint)
+        self._identity, self._fingerprint = cluster.worker_identity(fingerprint), fingerprint
 
     def imap(self, study: Study, genomes: Sequence[Sequence[float]]) -> Iterator[dict[str, Any]]:
-        """Submit every genome and yield the records as they complete.
+        """Submit the genomes in chunks and yield the records as the chunks complete (in order within one).
 
-        The study (a few kB) travels with each task: no scattered data that a lost worker could take along.
+        The study (a few kB) travels with each chunk: no scattered data that a lost worker could take along.
+        A chunk whose workers keep dying goes again one genome per task; a single genome whose workers keep
+        dying is a *suspect* (Dask also blames every task queued on a dying worker), evaluated once more
+        when nothing else of the generation is in flight: dying alone, it is recorded as invalid.
         """
-        futures = [self.client.submit(evaluate, study, list(g), pure=False) for g in genomes]
+        todo = [[float(x) for x in g] for g in genomes]
         try:
-            for f in cluster.completed(self.client, futures, self._timeout):
-                yield f.result()
+            slots = sum(self.client.nthreads().values())
+        except (OSError, TimeoutError) as exc:
+            raise cluster.cluster_gone(str(exc)) from None
+        tasks: dict[Any, tuple[list[list[float]], bool]] = {}
+        pending: set[Any] = set()
+
+        def submit(part: list[list[float]], alone: bool = False) -> None:
+            f = self.client.submit(cluster.evaluate_chunk, study, part, self._identity, self._fingerprint, pure=False)
+            tasks[f] = (part, alone)
+            pending.add(f)
+
+        for lo, hi in cluster.chunk_bounds(len(todo), slots, self.chunks_per_worker):
+            submit(todo[lo:hi])
+        suspects: list[list[float]] = []
+        try:
+            while pending or suspects:
+                if not pending:
+                    submit([suspects.pop(0)], alone=True)
+                for f in cluster.completed(self.client, pending, self._timeout):
+                    chunk, alone = tasks.pop(f)
+                    if f.status == "finished":
+                        out = f.result()
+                        if "refused" not in out:
+                            yield from out["records"]
+                            continue
+                        self._refuse(out["worker"], out["refused"])
+                        submit(chunk, alone)
+                    elif f.status == "cancelled":
+                        raise cluster.cluster_gone("its tasks were cancelled")
+                    elif self._killed(f, chunk):
+                        for g in chunk:
+                            submit([g])
+                    elif alone:  # its workers died with nothing else on them: the candidate kills them
+                        yield _killed_record(chunk[0], f.exception())
+                    else:
+                        suspects.append(chunk[0])
         finally:
-            for f in futures:
+            for f in tasks:
                 if not f.done():
                     f.cancel()
+
+    def _killed(self, future: Any, chunk: list[list[float]]) -> bool:
+        """A chunk whose workers kept dying: True to split it (several genomes); other task errors raise."""
+        distributed = cluster.import_distributed()
+        exc = future.exception()
+        if not isinstance(exc, distributed.KilledWorker):
+            raise HullInputError(f"--scheduler: a task failed on the cluster ({type(exc).__name__}: "
+                                 f"{' '.join(str(exc).split())[:200]})")
+        if len(chunk) == 1:
+            return False
+        log.info("a chunk of %d genomes kept killing its Dask workers: evaluating them one per task", len(chunk))
+        return True
+
+    def _refuse(self, addr: str, identity: dict[str, str]) -> None:
+        """A worker with other hullblend code: one warning line naming it, and retire it from the cluster."""
+        if addr not in self.refused:
+            self.refused.add(addr)
+            why = cluster.identity_mismatch(self._identity or {}, addr, identity)
+            log.warning("--scheduler: refused %s (it joined after the start); its tasks go to the other workers: "
+                        "start every worker from the same hullblend", why)
+        try:
+            self.client.retire_workers([addr], close_workers=True)
+        except Exception as exc:  # noqa: BLE001 - its chunk goes again either way
+            log.debug("retiring %s failed: %s", addr, exc)
 
     def close(self) -> None:
         """Close the client if it was opened here."""
         if self._own:
             self.client.close()
+
+
+def _killed_record(genome: list[float], exc: BaseException) -> dict[str, Any]:
+    """The record of a genome whose evaluation kept killing its Dask workers: invalid, never fatal."""
+    last = getattr(getattr(exc, "last_worker", None), "address", "?")
+    n = getattr(exc, "allowed_failures", 0) + 1
+    g = round_genome(genome)
+    reason = f"evaluation: its Dask worker died {n} time(s) while evaluating it (KilledWorker, last worker {last})"
+    log.warning("candidate %s recorded as invalid: %s", genome_key(g), reason)
+    return {"key": genome_key(g), "genome": g.tolist(), "ok": False, "failure": reason, "objectives": {},
+            "constraints": {}, "particulars": {}, "stage_times": {}, "curves": None, "elapsed": 0.0}
 
 
 def make_evaluator(workers: int | None = None, scheduler: str | None = None, client: Any = None,
