@@ -73,7 +73,8 @@ def _timed_busy(evaluator, study, genomes) -> tuple[float, float]:
     return time.perf_counter() - t0, float(sum(busy))
 
 
-def _programs(folder: Path, n_workers: int) -> tuple[list[subprocess.Popen], Path]:
+def _programs(folder: Path, n_workers: int, worker_env: dict[str, str] | None = None
+              ) -> tuple[list[subprocess.Popen], Path]:
     """The recipe's one-machine commands as separate programs; returns them and the scheduler file."""
     env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(ROOT)] + ([os.environ["PYTHONPATH"]]
                                                                       if os.environ.get("PYTHONPATH") else [])))
@@ -86,7 +87,8 @@ def _programs(folder: Path, n_workers: int) -> tuple[list[subprocess.Popen], Pat
         time.sleep(0.1)
     for i in range(n_workers):
         procs.append(subprocess.Popen([dask, "worker", "--scheduler-file", str(sfile), "--nthreads", "1",
-                                       "--host", "127.0.0.1", "--name", f"w{i}"], env=env, cwd=folder,
+                                       "--host", "127.0.0.1", "--name", f"w{i}"], env=dict(env, **(worker_env or {})),
+                                      cwd=folder,
                                       stdout=log, stderr=log))
     return procs, sfile
 
@@ -124,7 +126,10 @@ def main() -> None:
     ap.add_argument("--small", default="4,8,16", help="small populations timed for one generation")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--per-genome", action="store_true", help="also time Dask with one genome per task")
+    ap.add_argument("--worker-env", action="append", default=[], metavar="KEY=VALUE",
+                    help="environment of the dask worker programs, e.g. DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED=False")
     args = ap.parse_args()
+    worker_env = dict(kv.split("=", 1) for kv in args.worker_env)
     study = load_study(args.study)
     rng = np.random.default_rng(args.seed)
     genomes, warm = _draw(study, rng, args.n), _draw(study, rng, 2)
@@ -134,7 +139,7 @@ def main() -> None:
     pool = PoolEvaluator(2, study.plugins)
     list(pool.imap(study, warm))
     with tempfile.TemporaryDirectory(prefix="bench-dask-") as tmp:
-        procs, sfile = _programs(Path(tmp), 2)
+        procs, sfile = _programs(Path(tmp), 2, worker_env)
         try:
             client = cluster.connect(scheduler_file=sfile, timeout=120)
             client.wait_for_workers(2, timeout=300)

@@ -3,7 +3,7 @@ Dask LocalCluster, and the time share of each pipeline stage.
 
 Run by hand (not a timed test):
 
-    python benchmarks/bench_optimise.py [--study STUDY.toml] [--n 12] [--seed 0]
+    python benchmarks/bench_optimise.py [--study STUDY.toml] [--n 48] [--seed 0]
     python benchmarks/bench_optimise.py --first-run     # cold and warm `hullblend optimise -o DIR --no-figures`
 
 ``--first-run`` clears the numba cache of hullblend's kernel modules (their
@@ -12,7 +12,12 @@ and times the whole default run twice, cold then warm, with the load average.
 
 It draws N distinct genomes uniformly within the study's bounds (seeded numpy
 Generator) and evaluates the same N with each evaluator (no archive, no
-cache), so the figures are the raw throughput of the pipeline.
+cache), so the figures are the raw throughput of the pipeline. It prints the
+three rates, the efficiency of the 2 Dask workers against 2 x the in-process
+rate and against the pool, and the load average with the core count (the
+figures mean little on a loaded machine). benchmarks/bench_dask.py does the
+same with the ``dask scheduler`` / ``dask worker`` programs, interleaved and
+best of several repeats, with the per-task overhead.
 """
 
 from __future__ import annotations
@@ -29,7 +34,8 @@ import numpy as np
 
 from hullblend.optimise import load_study
 from hullblend.optimise.parallel import DaskEvaluator, PoolEvaluator, SerialEvaluator
-from hullblend.optimise.pipeline import evaluate, stages_for
+from hullblend.optimise.pipeline import stages_for
+from hullblend.optimise.runner import code_fingerprint
 from hullblend.optimise.study import round_genome
 
 
@@ -62,7 +68,7 @@ def first_run(study: str | None) -> None:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--study", default=None, help="study file (default: the doctors-bulb study)")
-    ap.add_argument("--n", type=int, default=12, help="genomes per evaluator")
+    ap.add_argument("--n", type=int, default=48, help="genomes per evaluator (a population)")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--first-run", action="store_true", help="time a cold and a warm `hullblend optimise` instead")
     args = ap.parse_args()
@@ -92,8 +98,8 @@ def main() -> None:
         with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
                                       host="127.0.0.1") as cluster, distributed.Client(cluster) as client:
             client.wait_for_workers(2)
-            client.run(evaluate, study, list(warm[0]))  # warm every worker (imports, numba kernels)
             dk = DaskEvaluator(client=client)
+            dk.prepare(study, code_fingerprint)  # identity check, one warm-up evaluation per worker
             dt3, _ = _throughput(dk, study, genomes, warm)
         rows.append(("Dask LocalCluster (2 processes x 1 thread)", dt3))
     except ImportError:
@@ -101,6 +107,11 @@ def main() -> None:
     print(f"\n{'evaluator':<44} {'time [s]':>9} {'evals/s':>9}")
     for name, t in rows:
         print(f"{name:<44} {t:9.2f} {args.n / t:9.3f}")
+    if len(rows) == 3:
+        r1, pool_rate, dask_rate = (args.n / t for _, t in rows)
+        print(f"efficiency: Dask / (2 x 1 worker) = {100 * dask_rate / (2 * r1):.0f} %, Dask / pool = "
+              f"{100 * dask_rate / pool_rate:.0f} %, pool / (2 x 1 worker) = {100 * pool_rate / (2 * r1):.0f} % "
+              f"({os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f} at the end)")
     totals: dict[str, float] = {}
     for r in recs:
         for st, t in r["stage_times"].items():
