@@ -2,7 +2,7 @@
 
 Run by hand (not a timed test); one run prints everything:
 
-    python benchmarks/bench_dask.py [--study STUDY.toml] [--n 48] [--repeats 2] [--seed 0]
+    python benchmarks/bench_dask.py [--study STUDY.toml] [--n 48] [--repeats 2] [--seed 0] [--per-genome] [--quiet]
 
 It draws N distinct genomes uniformly within the study's bounds (seeded numpy
 Generator; default the doctors-bulb study's condition, N = 48 candidates) and
@@ -19,7 +19,12 @@ evaluates the same N, interleaved and best of ``--repeats``, with
 and prints evaluations per second, the efficiency rate / (2 r1) and rate / pool
 rate, the per-task overhead (no-op tasks through each evaluator's machinery),
 and one generation of small populations on the pool and on Dask (where the
-pool becomes the better choice). The load average (``os.getloadavg``) is printed
+pool becomes the better choice). Per repeat it also prints the evaluations' own
+time summed over the workers (so a slower evaluation is told apart from time
+between evaluations) and the CPU seconds of this process and all its children
+(pool workers, Dask programs), which the load disturbs less than wall time.
+``--quiet`` starts the Dask programs with :data:`QUIET` (profiler off, slower
+monitors). The load average (``os.getloadavg``) is printed
 beside every figure: on a shared machine the figures are only as good as it.
 """
 
@@ -73,11 +78,37 @@ def _timed_busy(evaluator, study, genomes) -> tuple[float, float]:
     return time.perf_counter() - t0, float(sum(busy))
 
 
-def _programs(folder: Path, n_workers: int, worker_env: dict[str, str] | None = None
+#: Dask configuration for the scheduler and worker programs on a small machine (``--quiet``): the worker's
+#: statistical profiler (every 10 ms), the event-loop tick (20 ms), the system monitor (0.5 s) and the
+#: nanny's memory monitor (0.1 s) slowed down or off. Measured here: an idle 2-worker cluster then uses
+#: 0.02 cores instead of 0.14-0.16.
+QUIET = {"DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED": "False", "DASK_DISTRIBUTED__ADMIN__TICK__INTERVAL": "1s",
+         "DASK_DISTRIBUTED__ADMIN__SYSTEM_MONITOR__INTERVAL": "5s",
+         "DASK_DISTRIBUTED__WORKER__MEMORY__MONITOR_INTERVAL": "1s"}
+
+
+def _cpu(pids: list[int]) -> float:
+    """CPU seconds (user + system) used so far by these processes and their children (psutil)."""
+    import psutil
+
+    total = 0.0
+    for pid in pids:
+        try:
+            proc = psutil.Process(pid)
+            for q in [proc] + proc.children(recursive=True):
+                t = q.cpu_times()
+                total += t.user + t.system
+        except psutil.NoSuchProcess:  # pragma: no cover - a process ended
+            pass
+    return total
+
+
+def _programs(folder: Path, n_workers: int, cluster_env: dict[str, str] | None = None
               ) -> tuple[list[subprocess.Popen], Path]:
     """The recipe's one-machine commands as separate programs; returns them and the scheduler file."""
     env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(ROOT)] + ([os.environ["PYTHONPATH"]]
-                                                                      if os.environ.get("PYTHONPATH") else [])))
+                                                                      if os.environ.get("PYTHONPATH") else [])),
+               **(cluster_env or {}))
     dask = str(Path(sys.executable).with_name("dask"))
     sfile = folder / "scheduler.json"
     log = open(folder / "cluster.log", "w")  # noqa: SIM115 - lives as long as the programs
@@ -87,7 +118,7 @@ def _programs(folder: Path, n_workers: int, worker_env: dict[str, str] | None = 
         time.sleep(0.1)
     for i in range(n_workers):
         procs.append(subprocess.Popen([dask, "worker", "--scheduler-file", str(sfile), "--nthreads", "1",
-                                       "--host", "127.0.0.1", "--name", f"w{i}"], env=dict(env, **(worker_env or {})),
+                                       "--host", "127.0.0.1", "--name", f"w{i}"], env=env,
                                       cwd=folder,
                                       stdout=log, stderr=log))
     return procs, sfile
@@ -126,20 +157,22 @@ def main() -> None:
     ap.add_argument("--small", default="4,8,16", help="small populations timed for one generation")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--per-genome", action="store_true", help="also time Dask with one genome per task")
-    ap.add_argument("--worker-env", action="append", default=[], metavar="KEY=VALUE",
-                    help="environment of the dask worker programs, e.g. DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED=False")
+    ap.add_argument("--cluster-env", action="append", default=[], metavar="KEY=VALUE",
+                    help="environment of the dask scheduler and worker programs (repeatable)")
+    ap.add_argument("--quiet", action="store_true", help="the scheduler and workers with QUIET's configuration")
     args = ap.parse_args()
-    worker_env = dict(kv.split("=", 1) for kv in args.worker_env)
+    cluster_env = (dict(QUIET) if args.quiet else {}) | dict(kv.split("=", 1) for kv in args.cluster_env)
     study = load_study(args.study)
     rng = np.random.default_rng(args.seed)
     genomes, warm = _draw(study, rng, args.n), _draw(study, rng, 2)
-    print(f"study {study.name}; {args.n} genomes; {os.cpu_count()} cores; {_load()} at start")
+    print(f"study {study.name}; {args.n} genomes; {os.cpu_count()} cores; {_load()} at start; "
+          f"Dask programs' environment {cluster_env or 'default'}")
     serial = SerialEvaluator()
     list(serial.imap(study, warm[:1]))
     pool = PoolEvaluator(2, study.plugins)
     list(pool.imap(study, warm))
     with tempfile.TemporaryDirectory(prefix="bench-dask-") as tmp:
-        procs, sfile = _programs(Path(tmp), 2, worker_env)
+        procs, sfile = _programs(Path(tmp), 2, cluster_env)
         try:
             client = cluster.connect(scheduler_file=sfile, timeout=120)
             client.wait_for_workers(2, timeout=300)
@@ -156,14 +189,19 @@ def main() -> None:
                 one.prepare(study, code_fingerprint)
                 evaluators.append(("dask-1", one))
             times: dict[str, list[tuple[float, str, float]]] = {name: [] for name, _ in evaluators}
+            # the CPU seconds of this process and all its children (the pool's workers, the Dask programs:
+            # scheduler, nannies, workers) over each timed run: less sensitive to the load than the wall time
+            cpu: dict[str, list[float]] = {name: [] for name, _ in evaluators}
             for r in range(args.repeats):
                 for name, ev in evaluators:
+                    c0 = _cpu([os.getpid()])
                     wall, busy = _timed_busy(ev, study, genomes)
+                    cpu[name].append(_cpu([os.getpid()]) - c0)
                     times[name].append((wall, _load(), busy))
                     width = 1 if name == "serial" else 2
                     print(f"  repeat {r + 1} {name:<6} {wall:7.2f} s  ({times[name][-1][1]}); evaluations "
                           f"{busy:6.2f} s, idle or overhead {1e3 * (width * wall - busy) / len(genomes):6.1f} ms "
-                          "per genome per worker", flush=True)
+                          f"per genome per worker; CPU {cpu[name][-1]:6.2f} s", flush=True)
             best = {k: min(v) for k, v in times.items()}
             rate = {k: args.n / t for k, (t, _, _) in best.items()}
             print(f"\n{f'evaluator (N = {args.n})':<46} {'time [s]':>9} {'evals/s':>9}  load when measured")
@@ -178,6 +216,16 @@ def main() -> None:
                     print(f"efficiency {k} / (2 r1) = {100 * rate[k] / (2 * rate['serial']):.0f} %;  "
                           f"{k} / pool = {100 * rate[k] / rate['pool']:.0f} %")
             print(f"pool / (2 r1) = {100 * rate['pool'] / (2 * rate['serial']):.0f} %")
+            print("one evaluation's own time (best repeat, mean over the genomes): "
+                  + ", ".join(f"{k} {1e3 * b / args.n:.0f} ms" for k, (_, _, b) in best.items())
+                  + " (a Dask worker's evaluations are slower than a pool worker's when the first is above the second)")
+            low = {k: min(v) for k, v in cpu.items()}
+            print("CPU seconds for the N evaluations (least of the repeats; client, workers and Dask's programs): "
+                  + ", ".join(f"{k} {v:.2f}" for k, v in low.items()))
+            for k in ("dask", "dask-1"):
+                if k in low:
+                    print(f"  {k}: {1e3 * (low[k] - low['pool']) / args.n:+.1f} ms CPU per genome beyond the pool's, "
+                          f"{1e3 * (low[k] - low['serial']) / args.n:+.1f} ms beyond one process's")
             n_noop = 400
             o_pool, o_dask = _noop_rate_pool(pool, n_noop), _noop_rate_dask(client, n_noop)
             rt = _round_trip_dask(client)
@@ -201,7 +249,9 @@ def main() -> None:
                 print(f"  population {p:3d}: pool {tp:6.2f} s, Dask {td:6.2f} s ({100 * (td / tp - 1):+.0f} %)  "
                       f"{_load()}", flush=True)
             print("\nsummary " + json.dumps({k: round(v, 4) for k, v in rate.items()}
-                                            | {"overhead_pool_s": o_pool, "overhead_dask_s": o_dask,
+                                            | {f"cpu_{k}_s": round(v, 3) for k, v in low.items()}
+                                            | {"load_1min": os.getloadavg()[0], "overhead_pool_s": o_pool,
+                                               "overhead_dask_s": o_dask,
                                                "round_trip_s": rt, "p_star": p_star,
                                                "cores": os.cpu_count()}))
             client.close()

@@ -50,9 +50,11 @@ __all__ = ["DEFAULT_TIMEOUT", "POOL_BETTER_BELOW", "CHUNKS_PER_WORKER", "connect
 #: Seconds to reach the scheduler, and again to wait for its first worker (``--scheduler-timeout``).
 DEFAULT_TIMEOUT = 30.0
 #: Population below which a note says the local pool is the better choice (``--scheduler`` is still used).
-#: benchmarks/bench_dask.py: Dask adds about one round trip (20 ms) per generation and 10-20 ms per task
-#: beyond the pool (2 shared cores, load 7-12); against 0.3-0.4 s per evaluation the per-generation part
-#: passes 10 % of a generation's work on 2 workers below P = 1-1.5: twice that, rounded up.
+#: benchmarks/bench_dask.py (2 shared cores, load 2-3): beyond the pool, Dask adds one round trip (12 ms) per
+#: generation and 6-11 ms per task (12 tasks for 48 genomes: 1.3 % of the work); against 0.18 s per
+#: evaluation the per-generation part passes 10 % of a generation's work on 2 workers below P = 1.4: about
+#: three times that. (On one machine the pool stays faster at every population: a Dask worker's evaluation
+#: itself is slower, see the benchmark.)
 POOL_BETTER_BELOW = 4
 #: Chunks per worker thread in a generation's first round (:func:`chunk_bounds`): the first chunk of each
 #: worker holds 1 / (CHUNKS_PER_WORKER x workers) of the genomes, the later ones shrink to a single genome.
