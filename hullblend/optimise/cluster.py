@@ -20,7 +20,9 @@ first checks the hullblend of the worker it landed on: a worker that joined
 after the start check with other code evaluates nothing and is named and
 refused by the client. :func:`completed` yields the tasks as they finish and
 ends the run (one line) when the scheduler has had no worker for ``timeout``
-seconds, or is gone.
+seconds, or is gone. On its first task a worker process also sets glibc's mmap
+threshold back to a heap-friendly value (:func:`tune_allocator`: Dask's nanny
+environment makes every mid-sized numpy array a fresh mapping).
 
 Addresses and security are Dask's own: ``tcp://host:port`` or ``tls://host:port``
 (certificates from the Dask configuration, e.g. ``DASK_DISTRIBUTED__COMM__TLS__CA_FILE``,
@@ -32,6 +34,8 @@ by the client, so a lost worker loses nothing and duplicates nothing.
 
 from __future__ import annotations
 
+import ctypes
+import os
 import sys
 import time
 from collections.abc import Callable, Iterator
@@ -45,7 +49,7 @@ from ..errors import HullInputError
 
 __all__ = ["DEFAULT_TIMEOUT", "POOL_BETTER_BELOW", "CHUNKS_PER_WORKER", "connect", "import_distributed",
            "worker_identity", "check_identities", "identity_mismatch", "check_workers", "chunk_bounds",
-           "evaluate_chunk", "cluster_gone", "completed", "warm_up", "dashboard_link", "note", "prepare"]
+           "evaluate_chunk", "tune_allocator", "cluster_gone", "completed", "warm_up", "dashboard_link", "note", "prepare"]
 
 #: Seconds to reach the scheduler, and again to wait for its first worker (``--scheduler-timeout``).
 DEFAULT_TIMEOUT = 30.0
@@ -230,6 +234,36 @@ def chunk_bounds(n: int, slots: int, per_slot: int = CHUNKS_PER_WORKER) -> list[
     return bounds
 
 
+#: glibc's ``M_MMAP_THRESHOLD`` (``mallopt`` parameter -3, malloc.h) and the value :func:`tune_allocator` sets, bytes.
+_M_MMAP_THRESHOLD, MMAP_THRESHOLD = -3, 32 << 20
+_TUNED: list[bool] = []
+
+
+def tune_allocator() -> bool:
+    """On a Dask worker, let glibc serve arrays below 32 MB from its heap again (once per process).
+
+    Dask's nanny starts each worker with ``MALLOC_TRIM_THRESHOLD_=65536``; setting it switches off
+    glibc's dynamic mmap threshold, so every array above 128 kB is mapped and unmapped afresh (page faults,
+    system time). Measured here: a worker's evaluation took 10-30 % longer than in a plain process, with
+    0.4 s instead of 0.05-0.1 s of system time per 12 evaluations; with the threshold at 32 MB it is the
+    plain process's. Left alone when ``MALLOC_MMAP_THRESHOLD_`` is set, or off glibc.
+
+    Returns
+    -------
+    bool
+        True when the threshold was set (by this call or an earlier one).
+    """
+    if not _TUNED:
+        ok = False
+        if "MALLOC_MMAP_THRESHOLD_" not in os.environ and sys.platform.startswith("linux"):
+            try:
+                ok = bool(ctypes.CDLL("libc.so.6").mallopt(_M_MMAP_THRESHOLD, MMAP_THRESHOLD))
+            except (OSError, AttributeError):  # not glibc
+                ok = False
+        _TUNED.append(ok)
+    return _TUNED[0]
+
+
 #: This process's :func:`worker_identity`, by worker address (computed once: it hashes the package's files).
 _IDENTITY: dict[str, dict[str, str]] = {}
 
@@ -259,6 +293,7 @@ def evaluate_chunk(study: Any, genomes: list[list[float]], expected: dict[str, s
     from .pipeline import evaluate
 
     addr = get_worker().address
+    tune_allocator()
     if expected is not None and fingerprint is not None:
         if addr not in _IDENTITY:
             _IDENTITY[addr] = worker_identity(fingerprint)
@@ -271,6 +306,7 @@ def _warm_task(study: Any, genome: list[float]) -> float:
     """One evaluation on a worker (discarded): its wall time, s."""
     from .pipeline import evaluate
 
+    tune_allocator()
     return float(evaluate(study, genome)["elapsed"])
 
 
