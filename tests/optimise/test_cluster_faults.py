@@ -140,3 +140,17 @@ def test_late_worker_with_other_code_is_refused_by_name(write_study, tmp_path, m
     lines = [r.getMessage() for r in caplog.records if r.levelno >= logging.WARNING and r.name.startswith("hullblend")]
     assert len(lines) == 1 and f"worker {late} runs hullblend" in lines[0] and "refused" in lines[0], lines
     assert "\n" not in lines[0]
+
+
+def test_tune_allocator_once_and_not_over_the_users_setting(monkeypatch):
+    monkeypatch.setattr(hc, "_TUNED", [])
+    monkeypatch.setenv("MALLOC_MMAP_THRESHOLD_", "131072")  # the user's choice is kept
+    assert hc.tune_allocator() is False and hc._TUNED == [False]
+    monkeypatch.setattr(hc, "_TUNED", [])
+    monkeypatch.delenv("MALLOC_MMAP_THRESHOLD_")
+    import platform
+
+    expected = platform.system() == "Linux" and platform.libc_ver()[0] == "glibc"
+    assert hc.tune_allocator() is expected
+    monkeypatch.setenv("MALLOC_MMAP_THRESHOLD_", "131072")
+    assert hc.tune_allocator() is expected  # once per process: the first answer stands
