@@ -13,7 +13,7 @@ import pytest
 
 from hullblend.errors import HullInputError
 from hullblend.seakeeping import seakeeping, seakeeping_headings
-from hullblend.seakeeping.excitation import exciting_force, heave_pitch_force, mode_excitation, sectional_excitation
+from hullblend.seakeeping.excitation import heave_pitch_force, mode_excitation, sectional_excitation
 from hullblend.seakeeping.strip import coefficient_table, lateral_levers, radiation_matrix, strip_coefficients
 from hullblend.seastate import SeaState, lateral_statistics, sea_statistics
 
@@ -25,13 +25,24 @@ W = RNG.uniform(0.3, 2.0, NF) * np.array([1, -1, 1, 1, -1])
 U = 3.0
 
 
-def test_generic_radiation_matrix_is_the_heave_pitch_table():
-    """q0 = (1, 0), q1 = (0, -1) on the section's heave reproduces STF's heave-pitch table, transom included."""
+def test_heave_pitch_table_is_stf_with_transom():
+    """The heave-pitch table of hullblend.seakeeping.strip's docstring (STF 1970 Table 1 with the transom terms),
+    written out by hand, against the generic radiation matrix with the levers q0 = (1, 0), q1 = (0, -1)."""
     a, b = RNG.uniform(1, 2, (NS, NF)), RNG.uniform(0, 1, (NS, NF))
-    ref = strip_coefficients(XI, DX, a, b, W, U, (XI[0], a[0], b[0]))["T"]
-    m = (a - 1j * b / W)[:, :, None, None]
-    t = radiation_matrix([[1.0], [0.0]], [[0.0], [-1.0]], XI, DX, m, W, U, (XI[0], m[0]))
-    assert np.abs(t - ref).max() <= 1e-12 * np.abs(ref).max()
+    c = strip_coefficients(XI, DX, a, b, W, U, (XI[0], a[0], b[0]))
+    integ = lambda f: np.einsum("s,sf->f", DX, f)  # noqa: E731
+    a0, b0, w2, xa, aa, ba = integ(a), integ(b), W**2, XI[0], a[0], b[0]
+    xi = XI[:, None]
+    expect = {
+        "A33": a0 - U / w2 * ba, "B33": b0 + U * aa,
+        "A35": -integ(xi * a) - U / w2 * b0 + U / w2 * xa * ba - U**2 / w2 * aa,
+        "B35": -integ(xi * b) + U * a0 - U * xa * aa - U**2 / w2 * ba,
+        "A53": -integ(xi * a) + U / w2 * b0 + U / w2 * xa * ba, "B53": -integ(xi * b) - U * a0 - U * xa * aa,
+        "A55": integ(xi**2 * a) + U**2 / w2 * a0 - U / w2 * xa**2 * ba + U**2 / w2 * xa * aa,
+        "B55": integ(xi**2 * b) + U**2 / w2 * b0 + U * xa**2 * aa + U**2 / w2 * xa * ba,
+    }
+    for key, value in expect.items():
+        np.testing.assert_allclose(c[key], value, rtol=1e-12, atol=1e-12 * np.abs(value).max(), err_msg=key)
 
 
 def test_lateral_table_is_stf():
@@ -59,7 +70,9 @@ def test_lateral_table_is_stf():
 
 
 def test_generic_excitation_is_the_heave_excitation():
-    """mode_excitation with the heave mode alone and exciting_force reproduce the heave-pitch ones."""
+    """mode_excitation with the heave mode alone reproduces sectional_excitation, and heave_pitch_force (the
+    generic exciting_force) is STF's F3 = int fk dx - rho [i w int h dx + U h_A],
+    F5 = -int xi fk dx + rho [int (i w xi + U) h dx + U xi_A h_A], written out by hand."""
     npn = 8
     th = np.linspace(-0.45 * np.pi, 0.45 * np.pi, npn)
     mid = np.broadcast_to(np.stack([np.sin(th), -np.cos(th)], -1), (4, npn, 2)).copy()
@@ -73,11 +86,11 @@ def test_generic_excitation_is_the_heave_excitation():
                                   ("heave",), sep)
         assert np.abs(fk - fk2[..., 0]).max() <= 1e-12 * np.abs(fk).max()
         assert np.abs(h - h2[..., 0]).max() <= 1e-12 * np.abs(h).max()
-        xi, we = XI[:4], np.array([0.7, -1.0, 2.0])
-        f = heave_pitch_force(fk, h, xi, np.ones(4), we, U, 1025.0, (xi[0], h[0]))
-        f2 = exciting_force([[1.0], [0.0]], [[0.0], [-1.0]], fk[..., None], h[..., None], xi, np.ones(4), we, U,
-                            1025.0, (xi[0], h[0][:, None]))
-        assert np.abs(f - f2).max() <= 1e-12 * np.abs(f).max()
+        xi, we, rho = XI[:4], np.array([0.7, -1.0, 2.0]), 1025.0
+        f = heave_pitch_force(fk, h, xi, np.ones(4), we, U, rho, (xi[0], h[0]))
+        f3 = fk.sum(0) - rho * (1j * we * h.sum(0) + U * h[0])
+        f5 = -(xi[:, None] * fk).sum(0) + rho * (((1j * we[None] * xi[:, None] + U) * h).sum(0) + U * xi[0] * h[0])
+        assert np.abs(f - np.stack([f3, f5], 1)).max() <= 1e-12 * np.abs(f).max()
 
 
 @pytest.fixture(scope="module")

@@ -264,13 +264,11 @@ def heave_pitch_force(
     ndarray, shape (n_freq, 2), complex
         F3 (N/m) and F5 (N m/m).
     """
-    xi_a, h3_a = (0.0, np.zeros(np.shape(omega_e), complex)) if transom is None else transom
-    dxc = np.asarray(dx)[:, None]
-    f3 = np.sum(fk * dxc, axis=0) - rho * (1j * omega_e * np.sum(h3 * dxc, axis=0) + speed * h3_a)
-    f5 = -np.sum(xi[:, None] * fk * dxc, axis=0) + rho * (
-        np.sum((1j * omega_e[None, :] * xi[:, None] + speed) * h3 * dxc, axis=0) + speed * xi_a * h3_a
-    )
-    return np.stack([f3, f5], axis=1)
+    from .strip import HEAVE_PITCH_LEVERS
+
+    end = None if transom is None else (transom[0], np.asarray(transom[1])[:, None])
+    return exciting_force(*HEAVE_PITCH_LEVERS, np.asarray(fk)[..., None], np.asarray(h3)[..., None], xi, dx,
+                          np.asarray(omega_e, float), speed, rho, end)
 
 
 def _mode_normals(mid: np.ndarray, nrm: np.ndarray, modes: tuple[str, ...], y_shift: float) -> np.ndarray:

@@ -37,10 +37,14 @@ from ..geometry import Hull, cut_section
 from ..sections import StripSections
 
 __all__ = ["COEFF_KEYS", "LATERAL_KEYS", "strip_coefficients", "radiation_matrix", "one_way_lever",
-           "coefficient_table", "lateral_levers", "transom_section"]
+           "coefficient_table", "lateral_levers", "transom_section",
+           "HEAVE_PITCH_LEVERS"]
 
 #: The heave-pitch added-mass and damping coefficients, in the order A33 B33 A35 B35 A53 B53 A55 B55.
 COEFF_KEYS = ("A33", "B33", "A35", "B35", "A53", "B53", "A55", "B55")
+#: The levers ``(q0, q1)`` of heave and pitch (bow down) on the section's heave: 1 and -xi
+#: (:func:`radiation_matrix`).
+HEAVE_PITCH_LEVERS = (np.array([[1.0], [0.0]]), np.array([[0.0], [-1.0]]))
 #: The sway-roll-yaw added-mass and damping coefficients about G, rows and columns in the order 2, 4, 6.
 LATERAL_KEYS = tuple(f"{c}{i}{j}" for i in (2, 4, 6) for j in (2, 4, 6) for c in "AB")
 
@@ -80,34 +84,14 @@ def strip_coefficients(
         and ``T`` the complex (n_freq, 2, 2) matrix with F_rad = T eta,
         T = omega_e^2 A - i omega_e B.
     """
-    xi = np.asarray(xi, float)
-    dx = np.asarray(dx, float)
     w = np.asarray(omega_e, float)
-    m = np.asarray(a33, float) - 1j * np.asarray(b33, float) / w[None, :]
-    wdx = dx[:, None]
-    i0 = np.sum(m * wdx, axis=0)
-    i1 = np.sum(m * (xi[:, None] * wdx), axis=0)
-    i2 = np.sum(m * (xi[:, None] ** 2 * wdx), axis=0)
-    u = float(speed)
-    t = np.zeros((w.size, 2, 2), complex)
-    t[:, 0, 0] = w**2 * i0
-    t[:, 0, 1] = -1j * w * u * i0 - w**2 * i1
-    t[:, 1, 0] = -(w**2) * i1 + 1j * w * u * i0
-    t[:, 1, 1] = w**2 * i2 + u**2 * i0
+    m = (np.asarray(a33, float) - 1j * np.asarray(b33, float) / w[None, :])[..., None, None]
+    end = None
     if transom is not None:
         xa, aa, ba = transom
-        ma = np.asarray(aa, float) - 1j * np.asarray(ba, float) / w
-        t[:, 0, 0] += -1j * w * u * ma
-        t[:, 0, 1] += -(u**2) * ma + 1j * w * u * xa * ma
-        t[:, 1, 0] += 1j * w * u * xa * ma
-        t[:, 1, 1] += u**2 * xa * ma - 1j * w * u * xa**2 * ma
-    added = t.real / (w**2)[:, None, None]
-    damp = -t.imag / w[:, None, None]
-    out = {"T": t}
-    for key, (j, k) in zip(COEFF_KEYS[0::2], ((0, 0), (0, 1), (1, 0), (1, 1))):
-        out[key] = added[:, j, k]
-        out["B" + key[1:]] = damp[:, j, k]
-    return out
+        end = (xa, (np.asarray(aa, float) - 1j * np.asarray(ba, float) / w)[:, None, None])
+    t = radiation_matrix(*HEAVE_PITCH_LEVERS, xi, dx, m, w, speed, end)
+    return {"T": t, **coefficient_table(t, w, (3, 5))}
 
 
 def transom_section(
