@@ -57,6 +57,10 @@ def _small(study: Study) -> Study:
 def warm_kernels(study: Study, stream: TextIO | None = None, heartbeat: bool = True) -> dict[str, Any]:
     """Evaluate the base design at two frequencies in this process, with a note while kernels compile.
 
+    With the ``auto`` or ``one-way`` scheme the base design is evaluated with ``2d`` too: frequencies that a
+    generation solves with S2 alone (and refined bulb sections) go through the plain twin solve, whose
+    compiled kernels the one-way path does not use.
+
     Parameters
     ----------
     study : Study
@@ -83,6 +87,9 @@ def warm_kernels(study: Study, stream: TextIO | None = None, heartbeat: bool = T
     def run() -> None:
         try:
             evaluate(small, genome)
+            if small.condition.get("interaction") in ("auto", "one-way"):
+                # the plain twin solve (S2 alone at a frequency, refined bulb sections) has kernels of its own
+                evaluate(dataclasses.replace(small, condition={**small.condition, "interaction": "2d"}), genome)
         finally:
             done.set()
 
