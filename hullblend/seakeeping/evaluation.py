@@ -40,6 +40,7 @@ from ..hydrostatics import hydrostatics
 from ..interaction import SCHEMES, choose_schemes
 from ..sections import strip_sections
 from .condition import EncounterFrequencies, Vessel, encounter_frequencies, rigid_body
+from .excitation import solved_excitation
 from .heave_pitch import HeavePitchMotions, heave_pitch_motions, heave_sections
 from .response import MotionResponse
 from .sway_roll_yaw import LATERAL_MODES, LateralMotions, lateral_motions, lateral_sections
@@ -261,15 +262,17 @@ def seakeeping_headings(
     solutions_at = section_interpolator(hyd_all, interpolate)
     for freq in freqs:
         hyd = solutions_at(freq.omega_solve)
+        excitation = solved_excitation(hyd, freq, vessel.separation, rho, g)  # every solved mode, once
         motions = heave_pitch_motions(
-            vessel, heave_sections(hyd, freq, vessel.n_hulls), freq, transom_terms=transom_terms,
+            vessel, heave_sections(hyd, vessel.n_hulls, excitation), freq, transom_terms=transom_terms,
             damping_fraction=supplemental_damping, rho=rho, g=g,
         )
         lateral_result = None
         if lateral:
             ikeda = None if viscous is None else _ikeda(vessel, freq, viscous, rho, g)
             lateral_result = _check_gm(lateral_motions(
-                vessel, lateral_sections(hyd, vessel, freq, rho=rho, g=g), freq, transom_terms=transom_terms,
+                vessel, lateral_sections(hyd, vessel, freq, excitation, rho=rho, g=g), freq,
+                transom_terms=transom_terms,
                 roll_damping_fraction=roll_damping, viscous_roll_damping=None if ikeda is None else ikeda.total,
                 rho=rho, g=g,
             ), vessel, allow_negative_gm)

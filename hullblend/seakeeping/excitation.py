@@ -21,10 +21,15 @@ counterpart on n2 in the diffraction term).
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..conventions import TOL
+
+if TYPE_CHECKING:  # pragma: no cover
+    from ..hydrodynamics import SectionHydrodynamics
+    from .condition import EncounterFrequencies
 
 __all__ = [
     "froude_krylov_sectional",
@@ -33,6 +38,7 @@ __all__ = [
     "outward_normals",
     "heave_pitch_force",
     "mode_excitation",
+    "solved_excitation",
     "exciting_force",
     "surge_yaw_sectional",
 ]
@@ -69,52 +75,36 @@ def _panel_ends(midpoints: np.ndarray, normals: np.ndarray, lengths: np.ndarray)
     return mid - half, mid + half
 
 
-def _segment_integrals(
-    p0: np.ndarray, p1: np.ndarray, n2: np.ndarray, n3: np.ndarray, potential: np.ndarray | None, k: np.ndarray,
-    heading_deg: float, separation: float | None,
-) -> tuple[np.ndarray, np.ndarray | None]:
-    """``sum int_C e^{kz} K n3 dl`` and ``sum int_C psi3 e^{kz} K_sigma (n3 - i sigma sin beta n2) dl`` per section.
+def _froude_krylov_integral(
+    p0: np.ndarray, p1: np.ndarray, n3: np.ndarray, k: np.ndarray, heading_deg: float, separation: float | None,
+) -> np.ndarray:
+    """``sum_sigma int_C e^{kz} K_sigma n3 dl`` per section, the heave Froude-Krylov panel integral.
 
     The incident exponential ``K = e^{-ik Y sin beta}`` of each demihull sigma (the hull itself,
     and for a twin also its mirror, Y = S/2 + y) integrated exactly along every segment; in head
     and following seas the mirror's exponential equals the port one's and is not recomputed.
-    p0, p1: (n_sec, 1, n_pan, 2) segment ends; n2, n3: (n_sec, 1, n_pan) normals out of the hull;
-    potential: (n_sec, n_freq, n_pan) or None (no diffraction term). Returns two (n_sec, n_freq) arrays.
+    p0, p1: (n_sec, 1, n_pan, 2) segment ends; n3: (n_sec, 1, n_pan) normals out of the hull.
+    Returns (n_sec, n_freq).
     """
     kk = np.asarray(k, float)[None, :, None]
     sb = math.sin(math.radians(heading_deg))
     sb = 0.0 if abs(sb) < TOL.seakeeping.head_seas_sine else sb
-    ky = kk * sb
-    psi = None if potential is None else np.asarray(potential)
-    h = None
     if separation is None:
-        ex = _segment_exponential(p0, p1, kk, ky, 0.0)
-        fk = np.sum(ex * n3, axis=-1)
-        if psi is not None:
-            h = np.sum(psi * ex * (n3 - 1j * sb * n2), axis=-1)
-        return fk, h
+        return np.sum(_segment_exponential(p0, p1, kk, kk * sb, 0.0) * n3, axis=-1)
     s2 = 0.5 * separation
-    ex_p = _segment_exponential(p0, p1, kk, ky, s2)
-    if sb == 0.0:
-        fk = 2.0 * np.sum(ex_p * n3, axis=-1)
-        if psi is not None:
-            h = 2.0 * np.sum(psi * ex_p * n3, axis=-1)
-        return fk, h
-    ex_m = _segment_exponential(p0, p1, kk, -ky, s2)
-    fk = np.sum((ex_p + ex_m) * n3, axis=-1)
-    if psi is not None:
-        h = np.sum(psi * (ex_p * (n3 - 1j * sb * n2) + ex_m * (n3 + 1j * sb * n2)), axis=-1)
-    return fk, h
+    ex_p = _segment_exponential(p0, p1, kk, kk * sb, s2)
+    ex_m = ex_p if sb == 0.0 else _segment_exponential(p0, p1, kk, -kk * sb, s2)
+    return np.sum((ex_p + ex_m) * n3, axis=-1)
 
 
 def sectional_excitation(
     potential: np.ndarray, midpoints: np.ndarray, normals: np.ndarray, lengths: np.ndarray, omega0: np.ndarray,
     k: np.ndarray, heading_deg: float, rho: float, g: float, separation: float | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Sectional Froude-Krylov force and STF/Haskind diffraction term on the section solver's panels.
+    """Sectional heave Froude-Krylov force and STF/Haskind diffraction term on the section solver's panels.
 
-    The same exact panel integrals of the incident exponential serve both: the first equals
-    :func:`froude_krylov_sectional` on the panels' nodes, the second :func:`diffraction_sectional`.
+    :func:`mode_excitation` of the heave mode alone; the first result equals :func:`froude_krylov_sectional`
+    on the panels' nodes, the second :func:`diffraction_sectional`.
 
     Parameters
     ----------
@@ -138,11 +128,9 @@ def sectional_excitation(
     fk : (n_sec, n_freq) complex, N/m^2 per m of wave amplitude (whole vessel, without e^{-ik xi cos beta}).
     h3 : (n_sec, n_freq) complex, m^2/s (whole vessel, without e^{-ik xi cos beta}).
     """
-    p0, p1 = _panel_ends(midpoints, normals, lengths)
-    nrm = np.asarray(normals, float)[:, None]
-    fk, h = _segment_integrals(p0[:, None], p1[:, None], nrm[..., 0], nrm[..., 1], potential, k, heading_deg,
-                               separation)
-    return -rho * g * fk, 1j * np.asarray(omega0, float)[None, :] * h
+    fk, h = mode_excitation(np.asarray(potential)[:, :, None], midpoints, normals, lengths, omega0, k, heading_deg,
+                            rho, g, ("heave",), separation)
+    return fk[..., 0], h[..., 0]
 
 
 def _node_segments(y_nodes: np.ndarray, z_nodes: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -188,8 +176,7 @@ def froude_krylov_sectional(
     ndarray, shape (n_sec, n_freq), complex.
     """
     p0, p1, n3 = _node_segments(y_nodes, z_nodes)
-    fk, _ = _segment_integrals(p0, p1, np.zeros_like(n3), n3, None, k, heading_deg, separation)
-    return -rho * g * fk
+    return -rho * g * _froude_krylov_integral(p0, p1, n3, k, heading_deg, separation)
 
 
 def diffraction_sectional(
@@ -298,7 +285,7 @@ def mode_excitation(
     eps_s = +1 heave, -1 sway and roll: the mirror's normal and potential of an antisymmetric
     motion change sign). The exponential is integrated exactly along each panel and the roll
     arm taken at the panel's midpoint (second order in the panel length). The factor
-    e^{-ik xi cos beta} is not included. With ``modes=("heave",)`` this is :func:`sectional_excitation`.
+    e^{-ik xi cos beta} is not included. :func:`sectional_excitation` is its heave mode alone.
 
     Parameters
     ----------
@@ -341,7 +328,8 @@ def mode_excitation(
     h = np.einsum("sfmp,sfp->sfm", psi, ex_p * (n3 - 1j * sb * n2))
     if separation is not None:
         eps = np.array([MODES[m] for m in modes], float)
-        ex_m = _segment_exponential(p0, p1, kk, -kk * sb, shift)
+        # head and following seas: the mirror's exponential is the port one's
+        ex_m = ex_p if sb == 0.0 else _segment_exponential(p0, p1, kk, -kk * sb, shift)
         fk = fk + eps * np.einsum("sfp,sfpm->sfm", ex_m, normal)
         h = h + eps * np.einsum("sfmp,sfp->sfm", psi, ex_m * (n3 + 1j * sb * n2))
     return -rho * g * fk, 1j * np.asarray(omega0, float)[None, :, None] * h
@@ -445,3 +433,33 @@ def surge_yaw_sectional(
     if separation is not None:
         total = total - area_integral(-1.0)
     return -1j * kk[None, :] * cb * rho * g * total
+
+
+def solved_excitation(hyd: SectionHydrodynamics, freq: EncounterFrequencies, separation: float | None, rho: float,
+                      g: float) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`mode_excitation` of every mode the section solver solved, at one heading, once for all sets of modes.
+
+    The potentials are conjugated where the encounter frequency is negative (real signals), and the
+    panel normals turned out of the hull (:func:`outward_normals`).
+
+    Parameters
+    ----------
+    hyd : SectionHydrodynamics
+        The section solver's result at ``freq.omega_solve``.
+    freq : EncounterFrequencies
+        The frequencies and the heading.
+    separation : float or None
+        Centre spacing of a catamaran, m.
+    rho, g : float
+        Water density (kg/m^3) and gravity (m/s^2).
+
+    Returns
+    -------
+    fk, h : (n_sec, n_freq, n_modes) complex, in the order of ``hyd.modes`` (whole vessel, without
+        e^{-ik xi cos beta}).
+    """
+    psi = np.asarray(hyd.potential)
+    psi = np.where(freq.negative[None, :, None, None], np.conj(psi), psi)
+    normals = outward_normals(np.asarray(hyd.midpoints), np.asarray(hyd.normals), np.asarray(hyd.lengths))
+    return mode_excitation(psi, hyd.midpoints, normals, hyd.lengths, freq.omega0, freq.k, freq.heading_deg, rho, g,
+                           tuple(hyd.modes), separation)

@@ -20,7 +20,7 @@ import numpy as np
 
 from .condition import EncounterFrequencies, Vessel
 from .equations import restoring_coefficients, solve_heave_pitch, supplemental_damping
-from .excitation import heave_pitch_force, outward_normals, sectional_excitation
+from .excitation import heave_pitch_force
 from .strip import COEFF_KEYS, coefficient_table, one_way_lever, strip_coefficients, transom_section
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -36,9 +36,9 @@ class HeaveSections:
     Attributes
     ----------
     a33, b33 : (n_sec, n_freq) sectional added mass (kg/m) and damping (kg/(m s)) at |omega_e|.
-    potential : (n_sec, n_freq, n_pan) complex heave potential per unit velocity of one (demi)hull,
-        conjugated where omega_e < 0.
-    midpoints, normals, lengths : the solver's panels, normals turned out of the hull.
+    fk, h3 : (n_sec, n_freq) complex sectional Froude-Krylov heave force (N/m^2) and STF/Haskind diffraction
+        term (m^2/s) per m of wave amplitude, without the factor e^{-ik xi cos beta}
+        (:func:`~.excitation.solved_excitation`).
     flagged : (n_freq,) a section the solver flagged at that frequency.
     one_way : (a33, b33) of the twin wave's part of a33, b33 (one-way scheme), or None.
     origin_x : (n_sec, n_freq) x of that wave's origin on the twin (NaN: none), or None.
@@ -46,34 +46,32 @@ class HeaveSections:
 
     a33: np.ndarray
     b33: np.ndarray
-    potential: np.ndarray
-    midpoints: np.ndarray
-    normals: np.ndarray
-    lengths: np.ndarray
+    fk: np.ndarray
+    h3: np.ndarray
     flagged: np.ndarray
     one_way: tuple[np.ndarray, np.ndarray] | None = None
     origin_x: np.ndarray | None = None
 
 
-def heave_sections(hyd: SectionHydrodynamics, freq: EncounterFrequencies, n_hulls: int) -> HeaveSections:
-    """The heave terms of the section solver's result, for the whole vessel and signed encounter frequencies.
+def heave_sections(
+    hyd: SectionHydrodynamics, n_hulls: int, excitation: tuple[np.ndarray, np.ndarray]
+) -> HeaveSections:
+    """The heave terms of the section solver's result, for the whole vessel.
 
     Parameters
     ----------
     hyd : SectionHydrodynamics
-        The section solver's coefficients at ``freq.omega_solve``, with the mode "heave" among its modes.
-    freq : EncounterFrequencies
-        The evaluation's frequencies.
+        The section solver's coefficients, with the mode "heave" among its modes.
     n_hulls : int
         1 (monohull) or 2 (catamaran: the per-demihull coefficients doubled).
+    excitation : (fk, h), each (n_sec, n_freq, n_modes)
+        The sections' excitation of every solved mode at this heading (:func:`~.excitation.solved_excitation`).
 
     Returns
     -------
     HeaveSections
     """
     j = list(hyd.modes).index("heave")
-    psi = np.asarray(hyd.potential)[:, :, j, :]
-    normals = outward_normals(np.asarray(hyd.midpoints), np.asarray(hyd.normals), np.asarray(hyd.lengths))
     one_way = None
     if hyd.one_way_added_mass is not None:
         one_way = (n_hulls * np.asarray(hyd.one_way_added_mass)[:, :, j, j],
@@ -81,8 +79,7 @@ def heave_sections(hyd: SectionHydrodynamics, freq: EncounterFrequencies, n_hull
     return HeaveSections(
         a33=n_hulls * np.asarray(hyd.added_mass)[:, :, j, j],
         b33=n_hulls * np.asarray(hyd.damping)[:, :, j, j],
-        potential=np.where(freq.negative[None, :, None], np.conj(psi), psi),
-        midpoints=hyd.midpoints, normals=normals, lengths=hyd.lengths,
+        fk=excitation[0][..., j], h3=excitation[1][..., j],
         flagged=np.any(np.asarray(hyd.flagged), axis=0), one_way=one_way, origin_x=hyd.origin_x,
     )
 
@@ -130,12 +127,10 @@ def heave_pitch_motions(
     """
     sections, hs, body = vessel.sections, vessel.hydrostatics, vessel.body
     xi = np.asarray(sections.x) - body.lcg
-    fk, h3 = sectional_excitation(heave.potential, heave.midpoints, heave.normals, heave.lengths, freq.omega0,
-                                  freq.k, freq.heading_deg, rho, g, vessel.separation)
     phase = np.exp(-1j * freq.k[None, :] * xi[:, None] * freq.cos_beta)
     empty = np.asarray(sections.empty)[:, None]
-    fk = np.where(empty, 0.0, fk * phase)
-    h3 = np.where(empty, 0.0, h3 * phase)
+    fk = np.where(empty, 0.0, heave.fk * phase)
+    h3 = np.where(empty, 0.0, heave.h3 * phase)
     radiation_end = force_end = None
     if transom_terms:
         x_a, (a_a, b_a, h3_a) = transom_section(vessel.hull, sections, heave.a33, heave.b33, h3)

@@ -15,7 +15,8 @@ of mirror-image demihulls whatever their own shape). Salvesen, Tuck & Faltinsen 
 - **Strip integrals** (:func:`hullblend.seakeeping.strip.radiation_matrix` with the levers of
   :func:`~.strip.lateral_levers`): A22, A24, A26, A44, A46, A66 and the B's, with STF's
   forward-speed terms and, when asked, the transom terms.
-- **Excitation** (:func:`hullblend.seakeeping.excitation.mode_excitation`, then
+- **Excitation** (:func:`hullblend.seakeeping.excitation.mode_excitation` of every solved mode, once per
+  heading for both sets, :func:`~.excitation.solved_excitation`; then
   :func:`~.excitation.exciting_force`): Froude-Krylov and diffraction (Haskind) sway force,
   roll and yaw moments at any heading; the yaw moment also takes the Froude-Krylov surge
   forces' lever y (:func:`~.excitation.surge_yaw_sectional`: for a catamaran, at +-S/2, it
@@ -39,7 +40,7 @@ import numpy as np
 
 from .condition import EncounterFrequencies, Vessel
 from .equations import solve_heave_pitch
-from .excitation import exciting_force, mode_excitation, outward_normals, surge_yaw_sectional
+from .excitation import exciting_force, surge_yaw_sectional
 from .roll_damping import critical_roll_damping
 from .strip import coefficient_table, lateral_levers, one_way_lever, radiation_matrix, transom_section
 
@@ -86,7 +87,8 @@ def _about_g(z_g: float) -> np.ndarray:
 
 
 def lateral_sections(
-    hyd: SectionHydrodynamics, vessel: Vessel, freq: EncounterFrequencies, *, rho: float, g: float
+    hyd: SectionHydrodynamics, vessel: Vessel, freq: EncounterFrequencies, excitation: tuple[np.ndarray, np.ndarray],
+    *, rho: float, g: float,
 ) -> LateralSections:
     """The sway and roll terms of the section solver's result, for the whole vessel, about G (module docstring).
 
@@ -98,6 +100,9 @@ def lateral_sections(
         The vessel (its G, hydrostatics and the twin's spacing).
     freq : EncounterFrequencies
         The evaluation's frequencies.
+    excitation : (fk, h), each (n_sec, n_freq, n_modes)
+        The sections' excitation of every solved mode at this heading (:func:`~.excitation.solved_excitation`),
+        about the configuration's centreline at the waterline.
     rho, g : float
         Water density (kg/m^3) and gravity (m/s^2).
 
@@ -109,11 +114,7 @@ def lateral_sections(
     ix = np.ix_(idx, idx)
     a = vessel.n_hulls * np.asarray(hyd.added_mass)[:, :, ix[0], ix[1]]
     b = vessel.n_hulls * np.asarray(hyd.damping)[:, :, ix[0], ix[1]]
-    psi = np.asarray(hyd.potential)[:, :, idx, :]
-    psi = np.where(freq.negative[None, :, None, None], np.conj(psi), psi)
-    normals = outward_normals(np.asarray(hyd.midpoints), np.asarray(hyd.normals), np.asarray(hyd.lengths))
-    fk, h = mode_excitation(psi, hyd.midpoints, normals, hyd.lengths, freq.omega0, freq.k, freq.heading_deg,
-                            rho, g, LATERAL_MODES, vessel.separation)
+    fk, h = (np.asarray(e)[..., idx] for e in excitation)
     r = _about_g(vessel.body.zg - vessel.hydrostatics.waterline_z)
     to_g = lambda m: np.einsum("ji,sfjk,kl->sfil", r, m, r)  # noqa: E731
     one_way = None
