@@ -7,7 +7,7 @@ spectrum over the wave frequency exactly as :func:`hullblend.seastate.sea_statis
 for heave and pitch (linear superposition, St Denis & Pierson 1953; moments in the encounter
 frequency, :func:`~hullblend.seastate.response_moments`). Motion-sickness incidence at a point
 is that of its vertical acceleration (O'Hanlon & McCauley 1974, as :func:`~hullblend.seastate.
-motion_sickness_incidence`); the lateral acceleration is reported as an RMS value (it is what
+msi_from_moments`); the lateral acceleration is reported as an RMS value (it is what
 the ISO 2631 comfort criteria weight beside the vertical one).
 """
 
@@ -22,7 +22,7 @@ import numpy as np
 
 from ..conventions import GRAVITY
 from .spectra import SeaState
-from .statistics import SIGNIFICANT_AMPLITUDE_FACTOR, motion_sickness_incidence, sea_integral
+from .statistics import SIGNIFICANT_AMPLITUDE_FACTOR, msi_from_moments, sea_integral
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..seakeeping import MotionResponse
@@ -108,15 +108,13 @@ def lateral_statistics(
         motion = response.point_motion(x, y, z)
         mv = integral.moments(np.abs(motion["vertical"]) ** 2)
         ml = integral.moments(np.abs(motion["lateral"]) ** 2)
-        a_mean = math.sqrt(2.0 / math.pi) * math.sqrt(mv[4])  # mean |a| of a Gaussian process
-        f_msi = math.sqrt(mv[4] / mv[2]) if mv[2] > 0 else 0.0
         out.append(PointStatistics(
             x=float(x), y=float(y), z=float(z), rms_vertical=math.sqrt(mv[0]), rms_lateral=math.sqrt(ml[0]),
             rms_vertical_velocity=math.sqrt(mv[2]), rms_lateral_velocity=math.sqrt(ml[2]),
             rms_vertical_acceleration=math.sqrt(mv[4]), rms_lateral_acceleration=math.sqrt(ml[4]),
             significant_vertical_acceleration=SIGNIFICANT_AMPLITUDE_FACTOR * math.sqrt(mv[4]),
             significant_lateral_acceleration=SIGNIFICANT_AMPLITUDE_FACTOR * math.sqrt(ml[4]),
-            msi_percent=float(motion_sickness_incidence(a_mean, f_msi, gg)) if f_msi > 0 else 0.0,
+            msi_percent=msi_from_moments(mv, gg)[0],
         ))
     k = SIGNIFICANT_AMPLITUDE_FACTOR
     return LateralStatistics(

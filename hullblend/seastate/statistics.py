@@ -71,6 +71,7 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = [
     "response_moments",
     "motion_sickness_incidence",
+    "msi_from_moments",
     "iso2631_msi10_acceleration",
     "crossing_rate_per_hour",
     "slamming_rate_per_hour",
@@ -166,6 +167,29 @@ def iso2631_msi10_acceleration(frequency_hz: np.ndarray | float, exposure_h: flo
 def ochi_threshold_velocity(length: float, g: float = GRAVITY) -> float:
     """Ochi's (1964) slamming threshold relative velocity, ``0.093 sqrt(g L)`` m/s."""
     return 0.093 * math.sqrt(g * length)
+
+
+def msi_from_moments(moments: dict[int, float], g: float = GRAVITY) -> tuple[float, float]:
+    """MSI (%, 2 h) of a Gaussian vertical motion from its response moments, and the frequency it takes.
+
+    The mean absolute acceleration of a Gaussian process is sqrt(2/pi) times the RMS, sqrt(m4), and the
+    frequency sqrt(m4/m2) rad/s (:func:`motion_sickness_incidence`; Lloyd 1989).
+
+    Parameters
+    ----------
+    moments : dict
+        The displacement's moments ``{2: m2, 4: m4}`` in the encounter frequency (:func:`response_moments`).
+    g : float
+        Gravity, m/s^2.
+
+    Returns
+    -------
+    msi_percent, frequency_rad_s : float
+        Both 0 when the motion has no velocity (m2 = 0).
+    """
+    a_mean = math.sqrt(2.0 / math.pi) * math.sqrt(moments[4])
+    f_msi = math.sqrt(moments[4] / moments[2]) if moments[2] > 0 else 0.0
+    return (float(motion_sickness_incidence(a_mean, f_msi, g)) if f_msi > 0 else 0.0), f_msi
 
 
 def crossing_rate_per_hour(m0: np.ndarray | float, m2: np.ndarray | float, level: np.ndarray | float) -> np.ndarray:
@@ -358,9 +382,7 @@ def _position_statistics(
     disp, _, _ = response.vertical_motion(x)
     ma = integral.moments(np.abs(disp) ** 2)
     mr = integral.moments(np.abs(response.relative_motion(x)) ** 2)
-    a_mean = math.sqrt(2.0 / math.pi) * math.sqrt(ma[4])
-    f_msi = math.sqrt(ma[4] / ma[2]) if ma[2] > 0 else 0.0
-    msi = float(motion_sickness_incidence(a_mean, f_msi, g)) if f_msi > 0 else 0.0
+    msi, f_msi = msi_from_moments(ma, g)
     submerged = draft > TOL.geometry.coincident * max(response.length, 1.0)
     return PositionStatistics(
         x=x,
