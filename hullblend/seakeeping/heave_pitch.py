@@ -20,8 +20,7 @@ import numpy as np
 
 from .condition import EncounterFrequencies, Vessel
 from .equations import restoring_coefficients, solve_heave_pitch, supplemental_damping
-from .excitation import heave_pitch_force
-from .strip import COEFF_KEYS, coefficient_table, one_way_lever, strip_coefficients, transom_section
+from .strip import COEFF_KEYS, HEAVE_PITCH_LEVERS, coefficient_table, strip_terms
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..hydrodynamics import SectionHydrodynamics
@@ -125,24 +124,14 @@ def heave_pitch_motions(
     -------
     HeavePitchMotions
     """
-    sections, hs, body = vessel.sections, vessel.hydrostatics, vessel.body
-    xi = np.asarray(sections.x) - body.lcg
-    phase = np.exp(-1j * freq.k[None, :] * xi[:, None] * freq.cos_beta)
-    empty = np.asarray(sections.empty)[:, None]
-    fk = np.where(empty, 0.0, heave.fk * phase)
-    h3 = np.where(empty, 0.0, heave.h3 * phase)
-    radiation_end = force_end = None
-    if transom_terms:
-        x_a, (a_a, b_a, h3_a) = transom_section(vessel.hull, sections, heave.a33, heave.b33, h3)
-        radiation_end, force_end = (x_a - body.lcg, a_a, b_a), (x_a - body.lcg, h3_a)
-    coef = strip_coefficients(xi, sections.dx, heave.a33, heave.b33, freq.omega_signed, freq.speed, radiation_end)
-    if heave.one_way is not None:  # the twin wave's part moves with its origin's pitch lever (S3)
-        w = freq.omega_signed
-        m_tw = (heave.one_way[0] - 1j * heave.one_way[1] / w[None, :])[..., None, None]
-        t = coef["T"] + one_way_lever([[1.0], [0.0]], [[0.0], [-1.0]], xi, sections.dx, m_tw,
-                                      heave.origin_x - body.lcg, w, freq.speed)
-        coef = {"T": t, **coefficient_table(t, w, (3, 5))}
-    force = heave_pitch_force(fk, h3, xi, sections.dx, freq.omega_signed, freq.speed, rho, force_end)
+    hs, body = vessel.hydrostatics, vessel.body
+    w = freq.omega_signed
+    cm = lambda a, b: (a - 1j * b / w[None, :])[..., None, None]  # noqa: E731
+    t, force = strip_terms(
+        vessel, freq, HEAVE_PITCH_LEVERS, cm(heave.a33, heave.b33), heave.fk[..., None], heave.h3[..., None],
+        one_way=None if heave.one_way is None else cm(*heave.one_way), origin_x=heave.origin_x,
+        transom_terms=transom_terms, rho=rho)
+    coef = {"T": t, **coefficient_table(t, w, (3, 5))}
 
     mass = np.diag([body.mass, body.inertia])
     restoring = vessel.n_hulls * restoring_coefficients(

@@ -30,15 +30,20 @@ cut at ``x_aft``) to that strip's area (:func:`transom_section`).
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from ..errors import HullInputError
 from ..geometry import Hull, cut_section
 from ..sections import StripSections
 
+if TYPE_CHECKING:  # pragma: no cover
+    from .condition import EncounterFrequencies, Vessel
+
 __all__ = ["COEFF_KEYS", "LATERAL_KEYS", "strip_coefficients", "radiation_matrix", "one_way_lever",
            "coefficient_table", "lateral_levers", "transom_section",
-           "HEAVE_PITCH_LEVERS"]
+           "HEAVE_PITCH_LEVERS", "strip_terms"]
 
 #: The heave-pitch added-mass and damping coefficients, in the order A33 B33 A35 B35 A53 B53 A55 B55.
 COEFF_KEYS = ("A33", "B33", "A35", "B35", "A53", "B53", "A55", "B55")
@@ -275,3 +280,60 @@ def coefficient_table(t: np.ndarray, omega_e: np.ndarray, names: tuple[int, ...]
             out[f"A{i}{j}"] = added[:, a, b]
             out[f"B{i}{j}"] = damp[:, a, b]
     return out
+
+
+def strip_terms(
+    vessel: Vessel, freq: EncounterFrequencies, levers: tuple[np.ndarray, np.ndarray], complex_added_mass: np.ndarray,
+    fk: np.ndarray, h: np.ndarray, *, one_way: np.ndarray | None, origin_x: np.ndarray | None, transom_terms: bool,
+    rho: float,
+) -> tuple[np.ndarray, np.ndarray]:
+    """The radiation matrix and the exciting force of one set of modes: what heave-pitch and sway-roll-yaw share.
+
+    The sectional excitation takes the incident wave's phase ``e^{-ik xi cos beta}`` at each section (zero at
+    empty ones); :func:`radiation_matrix` and :func:`hullblend.seakeeping.excitation.exciting_force` integrate
+    them along the hull, with the transom's terms (:func:`transom_section`) when asked, and the twin wave's
+    part moves with its origin's lever (:func:`one_way_lever`, the one-way scheme S3).
+
+    Parameters
+    ----------
+    vessel : Vessel
+        The vessel (sections, hull and G).
+    freq : EncounterFrequencies
+        The frequencies and the heading.
+    levers : (q0, q1), each (n_modes, n_sm)
+        The vessel modes' levers on the section modes.
+    complex_added_mass : (n_sec, n_freq, n_sm, n_sm) complex
+        ``a - i b / omega_e`` of every section (whole vessel, about G).
+    fk, h : (n_sec, n_freq, n_sm) complex
+        Sectional Froude-Krylov force and diffraction term, without the phase.
+    one_way : (n_sec, n_freq, n_sm, n_sm) complex or None
+        The twin wave's part of ``complex_added_mass`` (one-way scheme).
+    origin_x : (n_sec, n_freq) or None
+        x of that wave's origin, m (hull frame).
+    transom_terms : bool
+        Include STF's transom (end) terms.
+    rho : float
+        Water density, kg/m^3.
+
+    Returns
+    -------
+    t : (n_freq, n_modes, n_modes) complex, F_rad = t eta.
+    force : (n_freq, n_modes) complex, per m of wave amplitude.
+    """
+    from .excitation import exciting_force
+
+    sections, lcg = vessel.sections, vessel.body.lcg
+    xi = np.asarray(sections.x) - lcg
+    w = freq.omega_signed
+    phase = np.exp(-1j * freq.k[None, :] * xi[:, None] * freq.cos_beta)[..., None]
+    empty = np.asarray(sections.empty)[:, None, None]
+    fk = np.where(empty, 0.0, fk * phase)
+    h = np.where(empty, 0.0, h * phase)
+    radiation_end = force_end = None
+    if transom_terms:
+        x_a, (m_a, h_a) = transom_section(vessel.hull, sections, complex_added_mass, h)
+        radiation_end, force_end = (x_a - lcg, m_a), (x_a - lcg, h_a)
+    t = radiation_matrix(*levers, xi, sections.dx, complex_added_mass, w, freq.speed, radiation_end)
+    if one_way is not None:
+        t = t + one_way_lever(*levers, xi, sections.dx, one_way, origin_x - lcg, w, freq.speed)
+    return t, exciting_force(*levers, fk, h, xi, sections.dx, w, freq.speed, rho, force_end)

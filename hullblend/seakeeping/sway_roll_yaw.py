@@ -40,9 +40,9 @@ import numpy as np
 
 from .condition import EncounterFrequencies, Vessel
 from .equations import solve_heave_pitch
-from .excitation import exciting_force, surge_yaw_sectional
+from .excitation import surge_yaw_sectional
 from .roll_damping import critical_roll_damping
-from .strip import coefficient_table, lateral_levers, one_way_lever, radiation_matrix, transom_section
+from .strip import coefficient_table, lateral_levers, strip_terms
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..hydrodynamics import SectionHydrodynamics
@@ -240,25 +240,17 @@ def lateral_motions(
     LateralMotions
     """
     sections, body = vessel.sections, vessel.body
-    xi = np.asarray(sections.x) - body.lcg
     w = freq.omega_signed
-    phase = np.exp(-1j * freq.k[None, :] * xi[:, None] * freq.cos_beta)[..., None]
-    empty = np.asarray(sections.empty)[:, None, None]
-    fk = np.where(empty, 0.0, lateral.force_fk * phase)
-    h = np.where(empty, 0.0, lateral.force_h * phase)
-    m = lateral.added_mass - 1j * lateral.damping / w[None, :, None, None]
-    q0, q1 = lateral_levers()
-    radiation_end = force_end = None
-    if transom_terms:
-        x_a, (m_a, h_a) = transom_section(vessel.hull, sections, m, h)
-        radiation_end, force_end = (x_a - body.lcg, m_a), (x_a - body.lcg, h_a)
-    t = radiation_matrix(q0, q1, xi, sections.dx, m, w, freq.speed, radiation_end)
-    if lateral.one_way is not None:  # the twin wave's part moves with its origin's yaw lever (S3)
-        m_tw = lateral.one_way[0] - 1j * lateral.one_way[1] / w[None, :, None, None]
-        t = t + one_way_lever(q0, q1, xi, sections.dx, m_tw, lateral.origin_x - body.lcg, w, freq.speed)
-    force = exciting_force(q0, q1, fk, h, xi, sections.dx, w, freq.speed, rho, force_end)
+    cm = lambda a, b: a - 1j * b / w[None, :, None, None]  # noqa: E731
+    t, force = strip_terms(
+        vessel, freq, lateral_levers(), cm(lateral.added_mass, lateral.damping), lateral.force_fk, lateral.force_h,
+        one_way=None if lateral.one_way is None else cm(*lateral.one_way), origin_x=lateral.origin_x,
+        transom_terms=transom_terms, rho=rho)
     if lateral.yaw_fk is not None:
-        force[:, 2] += np.einsum("s,sf->f", sections.dx, np.where(empty[..., 0], 0.0, lateral.yaw_fk * phase[..., 0]))
+        xi = np.asarray(sections.x) - body.lcg
+        phase = np.exp(-1j * freq.k[None, :] * xi[:, None] * freq.cos_beta)
+        yaw = np.where(np.asarray(sections.empty)[:, None], 0.0, lateral.yaw_fk * phase)
+        force[:, 2] += np.einsum("s,sf->f", sections.dx, yaw)
 
     mass = np.diag([body.mass, body.roll_inertia, body.yaw_inertia])
     c44, gm_t = roll_restoring(vessel, rho, g)
