@@ -48,7 +48,7 @@ from .sway_roll_yaw import LATERAL_MODES, LateralMotions, lateral_motions, later
 if TYPE_CHECKING:  # pragma: no cover
     from ..hydrodynamics import SectionHydrodynamics
 
-__all__ = ["INTERACTIONS", "SCHEME_JUMP", "REUSE_GRID", "seakeeping", "seakeeping_headings", "hydrodynamics_at",
+__all__ = ["INTERACTIONS", "SCHEME_JUMP", "REUSE_GRID", "seakeeping", "seakeeping_headings",
            "section_interpolator",
            "schemes_used"]
 
@@ -289,30 +289,28 @@ _SPLINED = ("added_mass", "damping", "potential", "far_field", "one_way_added_ma
             "s0_added_mass", "s0_damping")
 
 
-def hydrodynamics_at(hyd: SectionHydrodynamics, omega: np.ndarray, interpolate: bool) -> SectionHydrodynamics:
-    """The section solutions at the frequencies ``omega``: picked from ``hyd``'s, or spline-interpolated between them.
+def section_interpolator(
+    hyd: SectionHydrodynamics, interpolate: bool
+) -> Callable[[np.ndarray], SectionHydrodynamics]:
+    """The section solutions at any frequencies: picked from ``hyd``'s, or spline-interpolated between them.
+
+    The splines are built once; the function returned evaluates them for one set of frequencies per call
+    (each one of the grid's unless ``interpolate``).
 
     Parameters
     ----------
     hyd : SectionHydrodynamics
         Solutions on a sorted grid of frequencies (the same for every section).
-    omega : ndarray, shape (n_freq,)
-        The frequencies wanted, rad/s (each one of the grid's unless ``interpolate``).
     interpolate : bool
-        Cubic-spline interpolation in omega of the added mass, damping, potentials, far-field amplitudes and
-        scheme weights (flags: those of either neighbour).
+        Cubic-spline interpolation in omega of the added mass, damping, potentials, far-field amplitudes,
+        one-way parts, S0 references and scheme weights (flags: those of either neighbour; the twin waves'
+        origins linear between finite neighbours).
 
     Returns
     -------
-    SectionHydrodynamics
+    callable
+        ``omega`` (n_freq,) rad/s -> SectionHydrodynamics.
     """
-    return section_interpolator(hyd, interpolate)(omega)
-
-
-def section_interpolator(
-    hyd: SectionHydrodynamics, interpolate: bool
-) -> Callable[[np.ndarray], SectionHydrodynamics]:
-    """:func:`hydrodynamics_at` for many frequency sets: the splines of ``hyd`` built once, evaluated per call."""
     grid = np.asarray(hyd.omega)[0]
     flags = np.asarray(hyd.flagged)
     if not interpolate:
