@@ -126,8 +126,6 @@ def _positions(text: str | None, flag: str = "--positions") -> list[float] | Non
         raise HullInputError(f"{flag} '{text}': expected numbers separated by commas") from None
     if not vals or not all(math.isfinite(v) for v in vals):
         raise HullInputError(f"{flag} '{text}': expected finite numbers separated by commas")
-    if flag == "--headings" and len(vals) > MAX_HEADINGS:
-        raise HullInputError(f"{flag} '{text}': at most {MAX_HEADINGS} headings")
     return vals
 
 
@@ -144,15 +142,21 @@ def _kxx(text: str) -> tuple[float, float | None]:
     return (0.4, value) if absolute else (value, None)
 
 
+def _numbers(text: str, count: int, low: float, high: float) -> tuple[float, ...] | None:
+    """``count`` comma-separated numbers, each finite and in (low, high), else None."""
+    try:
+        vals = tuple(float(v) for v in text.split(","))
+    except ValueError:
+        return None
+    return vals if len(vals) == count and all(math.isfinite(v) and low < v < high for v in vals) else None
+
+
 def _bilge_keel(text: str | None) -> tuple[float, float] | None:
     """``--bilge-keel LENGTH,BREADTH`` (m)."""
     if text is None:
         return None
-    try:
-        vals = tuple(float(v) for v in text.split(","))
-    except ValueError:
-        vals = ()
-    if len(vals) != 2 or not all(math.isfinite(v) and 0 < v < 1e4 for v in vals):
+    vals = _numbers(text, 2, 0.0, 1e4)
+    if vals is None:
         raise HullInputError(f"--bilge-keel '{text}': expected LENGTH,BREADTH in m, both > 0")
     return vals
 
@@ -161,11 +165,8 @@ def _points(items: list[str] | None) -> list[tuple[float, float, float]]:
     """``--point X,Y,Z`` values (hull frame, m)."""
     out = []
     for text in items or []:
-        try:
-            vals = tuple(float(v) for v in text.split(","))
-        except ValueError:
-            vals = ()
-        if len(vals) != 3 or not all(math.isfinite(v) and abs(v) < 1e5 for v in vals):
+        vals = _numbers(text, 3, -1e5, 1e5)
+        if vals is None:
             raise HullInputError(f"--point '{text}': expected three finite coordinates X,Y,Z in m")
         out.append(vals)
     return out
@@ -263,6 +264,8 @@ def _sweep(args: argparse.Namespace, hull, freq, interaction: str, kxx: float, k
     text = args.headings
     headings = (list(parse_range(text, "--headings", MAX_HEADINGS)) if ":" in text
                 else _positions(text, "--headings"))
+    if len(headings) > MAX_HEADINGS:
+        raise HullInputError(f"--headings '{text}': at most {MAX_HEADINGS} headings")
 
     resps = seakeeping_headings(
         hull, args.fn, headings, s_over_l=args.s_over_l, freq_nd=freq, kyy=args.kyy, lcg=args.lcg, kg=args.kg,

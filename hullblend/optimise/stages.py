@@ -26,7 +26,7 @@ from .registry import ObjectiveSpec, Stage, load_parents, module_has, register_s
 from .study import Study
 
 __all__ = ["separation", "froude_number", "frequency_grid", "resistance_froude", "nominal_length",
-           "seakeeping_headings", "objective_headings", "LATERAL_OBJECTIVES"]
+           "study_headings", "objective_headings", "LATERAL_OBJECTIVES"]
 
 #: objective kinds that need the lateral modes (sway, roll, yaw) solved
 LATERAL_OBJECTIVES = frozenset({"peak_roll", "rms_lateral_acc"})
@@ -143,7 +143,7 @@ def _hydrostatics(ctx: dict[str, Any], study: Study) -> None:
         p["gm_t"] = hs.kb + hs.bm_t - kg
 
 
-def seakeeping_headings(study: Study) -> tuple[list[float], bool]:
+def study_headings(study: Study) -> tuple[list[float], bool]:
     """The headings the study's objectives need (the condition's first) and whether any needs the lateral modes.
 
     An objective's ``heading_deg`` (a number or a list) adds its headings; the kinds of
@@ -173,16 +173,16 @@ def _seakeeping(ctx: dict[str, Any], study: Study) -> None:
     the study's Fn, S/L, k_yy/L and omega0 sqrt(L_N/g) become Fn sqrt(r), r S/L, r k_yy/L and
     omega0 sqrt(L_WL/g) = omega0 sqrt(L_N/g) / sqrt(r), and the accelerations omega_e^2 |eta3| L/(g A) and
     omega_e^2 |eta5| L/(g k A) are brought to L_N by the factor r (Doctors 1996 non-dimensionalises on L_N).
-    Several headings (:func:`seakeeping_headings`) share the section solutions
+    Several headings (:func:`study_headings`) share the section solutions
     (:func:`hullblend.seakeeping.seakeeping_headings`); the flagged count is the largest over them.
     """
-    from ..seakeeping import seakeeping_headings as solve_headings
+    from ..seakeeping import seakeeping_headings
 
     p = ctx["particulars"]
     r = nominal_length(ctx, study) / p["length_wl"]
     s = separation(ctx, study)
     f = frequency_grid(study.condition)
-    headings, lateral = seakeeping_headings(study)
+    headings, lateral = study_headings(study)
     v = study.vessel
     kw: dict[str, Any] = dict(
         s_over_l=None if s is None else s * r, freq_nd=f / math.sqrt(r), kyy=v["kyy"] * r, lcg=p["lcg"],
@@ -193,7 +193,7 @@ def _seakeeping(ctx: dict[str, Any], study: Study) -> None:
     )
     if ctx["decoded"]["kg"] is not None:
         kw["kg"] = float(ctx["decoded"]["kg"])
-    responses = solve_headings(ctx["demihull"], froude_number(ctx, study) * math.sqrt(r), headings, **kw)
+    responses = seakeeping_headings(ctx["demihull"], froude_number(ctx, study) * math.sqrt(r), headings, **kw)
     m = responses[0]
     ctx["motions"] = m
     ctx["motions_by_heading"] = dict(zip(headings, responses))
