@@ -148,33 +148,32 @@ heave/pitch and the symmetric diffraction part, - for sway/roll/yaw and the anti
    twin's centre at -S/2), with the sign of the twin motion: + for the symmetric motions
    (heave, pitch) and the symmetric half of diffraction, - for the antisymmetric ones (sway,
    roll, yaw) and the antisymmetric half;
-2. form the cross-influence :math:`G_{AB}`: field points at the segment midpoints of section
-   j's contour (port hull, centre +S/2), sources on the twin's contour *of the origin section*
-   (centre -S/2), both laid in one 2D plane (the section sees the arriving wave as a beam wave,
-   §2.1; Kim 1972), with the same pulsating 2D Green function at :math:`\omega_e` and the same
-   normal-derivative kernel as S2's off-diagonal block (only the source contour differs);
-3. right-hand side :math:`r_j - G_{AB}\,\sigma^{0}_{mirror}`, the product
-   :math:`G_{AB}\sigma^0` interpolated linearly between ``floor(i)`` and ``ceil(i)`` (so it is
-   continuous in U and S), solved with the LU of section j's own S0 matrix :math:`G_{jj}`
-   (factorised for S0 anyway): S3 adds one N-vector per origin section and mode, one
-   matrix-vector product and one pair of triangular solves, no factorisation;
+2. put them, panel for panel, on the twin's contour *of section j* (centre -S/2): eq. 2 is
+   the system of the twin section j, so its block :math:`G_{AB}` is S2's off-diagonal block of
+   that section (the same pulsating 2D Green function at :math:`\omega_e`), with one complex
+   factor c per (section, frequency, mode) that makes the wave these strengths send towards A
+   (their Kochin function, Newman 1977 sec. 6.17) equal to the wave of the origin section's own
+   twin: the arriving wave keeps the amplitude and phase it left with, only its local near
+   field is that of section j's twin (c = 1 at zero speed). Against the exact field of the
+   origin's own contour laid in one 2D plane (the earlier form, Kim 1972's beam wave) the
+   Wigley peaks moved by 0.1-0.5 % (heave and pitch, Fn 0.3 and 0.45, S/L 0.2 and 0.3); without
+   c, by up to 13 %, and the bulb hulls' neck sections took the bulb's strengths;
+3. right-hand side :math:`r_j - G_{AB}\,\sigma_B`, with :math:`\sigma_B` the strengths of
+   ``floor(i)`` and ``ceil(i)`` weighted linearly in the fractional part (so it is continuous in
+   U and S), solved with the LU factors of section j's own S0 matrix :math:`G_{jj}` (factorised
+   for S0 anyway): S3 adds one matrix-vector product and one pair of triangular solves, no
+   factorisation, and its :math:`G_{AB}` is the block S2 builds;
 4. diffraction alike: the incident wave gives :math:`r`, the twin's S0 diffraction strengths
    at the origin section (with the incident wave's phase :math:`e^{i k x_i}` there, not at
    :math:`x_j`) give the one-way term.
 
 Only the first interaction wave is kept (§2.1), so A's response never feeds back into B.
 
-*Cost.* The Green-function evaluations of :math:`G_{AB}` dominate (N^2 per block, as S2's
-cross block). Two origin sections per receiver would double that; evaluate instead the
-induced *vector* :math:`G_{AB}\sigma^0` once per (origin section, receiving contour) pair
-that the weights actually use, or, cheaper still where the gap exceeds about a quarter of the
-radiated wavelength :math:`2\pi g/\omega_e^2`, replace the twin's near field by its far-field
-beam wave: :math:`\sigma^0` of the origin section gives the complex amplitude of the wave it
-radiates toward the twin (the Kochin function of the S0 solution, whose modulus is fixed by
-the S0 damping), and the one-way right-hand side is the normal velocity of that plane beam
-wave on section j's contour, O(N) per section and mode and trivially interpolated in the
-fractional index (Kim 1972 treats the arriving wave so). That form should bring ``auto`` below
-S2's cost; check it against the full :math:`G_{AB}` on the twin semicircles of Figs 5-6.
+*Cost.* :math:`G_{AA}` (from the port half when the section is symmetric) and :math:`G_{AB}`
+are the two blocks S2 evaluates, and S3 factorises :math:`G_{AA}` once for S0 and S3 (a
+back-substitution for the second): ``auto`` costs 1.3-1.4 times ``2d`` on the seakeeping
+benchmark (``benchmarks/bench_seakeeping.py``), the difference being the kept factors and
+potential matrices and the hand-written LU (LAPACK's factors are not reachable from numba).
 
 *Pitch.* The one-way term at x_j is driven by the motion of the origin section x_i: under
 pitch its amplitude is :math:`-x_i\eta_5`, not :math:`-x_j\eta_5`. Strip integrals that form

@@ -1,7 +1,7 @@
 """The one-way twin scheme S3 (van 't Veer & Siregar 1995 §2.1, eq. 2): hullblend.hydrodynamics.one_way.
 
-Twin semicircles at Hs/B = 2 (their Figs 5-6), the incident field against the solver's own cross
-influence, S0 on the way, continuity in the origin index, and the block-triangular cost.
+Twin semicircles at Hs/B = 2 (their Figs 5-6), S3 against eq. 2 solved as one block-triangular
+2N x 2N system, S0 on the way, continuity in the origin index, frequency chunks.
 """
 
 from __future__ import annotations
@@ -13,8 +13,8 @@ from hullblend.conventions import GRAVITY as G
 from hullblend.conventions import RHO_SEA_WATER as RHO
 from hullblend.hydrodynamics import one_way_coefficients, section_coefficients
 from hullblend.hydrodynamics.backends import get_backend
-from hullblend.hydrodynamics.layout import build_layout, segments
-from hullblend.hydrodynamics.one_way import incident_field, origin_pairs
+from hullblend.hydrodynamics.layout import build_layout, far_field, segments
+from hullblend.hydrodynamics.one_way import origin_pairs
 
 BACKENDS = ["numpy"] + (["numba"] if get_backend("auto").name == "numba" else [])
 
@@ -73,31 +73,77 @@ def test_fig5_s3_bounded_by_the_incoming_wave(fig5):
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
-def test_incident_field_is_the_cross_influence(backend):
-    """incident_field of the twin's sources equals the solver's own cross block G_AB sigma (influences (0, 1))."""
-    n = 10
+def test_s3_is_the_block_triangular_system_of_eq2(backend):
+    """S3 equals van 't Veer & Siregar's eq. 2 solved as one 2N x 2N system [[G_AA, G_AB], [0, G_BB]].
+
+    Two sections of different shape, heave (eps +1) and sway (eps -1), section 1's wave from
+    section 0 (source_index 0): the twin's block G_BB is section 0's own (mirror symmetry), its
+    right-hand side c eps r_0, c the factor that gives the twin's wave towards A the amplitude of
+    section 0's own twin (far-field factors of the two mirror sets, Newman 1977 6.17; c = 1 for
+    section 0 itself); the 2N system is assembled from the layout's own and mirror influences and
+    solved whole by numpy (no triangular shortcut, no factor reuse). Tolerance 1e-8 of the largest
+    value (round-off of two solves against one; the numba backend takes the own set from the port
+    half, 1e-6)."""
+    n = 8
     y, z = semicircle(1.0, n)
-    y = np.stack([y, 0.8 * y])
-    z = np.stack([z, 0.7 * z])
-    be = get_backend(backend)
-    nu = np.array([[0.3, 1.0, 2.5]] * 2)
-    lay = build_layout(y, z, be, n_lid=0, twin_shift=4.0, n_gauss=4, nu_min=0.3, nu_max=2.5)
-    phi, dn = be.influences(lay, nu, (0.0, 1.0))
-    seg = segments(y, z)
-    rng = np.random.default_rng(0)
-    sig = rng.normal(size=(2, 3, 2 * n, 2)) + 1j * rng.normal(size=(2, 3, 2 * n, 2))
+    ys, zs = np.stack([y, 0.9 * y]), np.stack([z, 0.7 * z])
+    om = np.array([0.8, 1.7, 3.1])
+    nu = np.broadcast_to(om**2 / G, (2, 3))
+    sep = 3.0
+    modes = ("sway", "heave")
+    s0, s3 = one_way_coefficients(ys, zs, om, separation=sep, modes=modes, source_index=np.zeros((2, 3)),
+                                  lid=False, backend=backend)
+    be = get_backend("numpy")
+    lay = build_layout(ys, zs, be, n_lid=0, twin_shift=sep, n_gauss=4, nu_min=nu.min(), nu_max=nu.max())
+    phi_a, dn_a = be.influences(lay, nu, (1.0, 0.0))
+    phi_b, dn_b = be.influences(lay, nu, (0.0, 1.0))
+    towards_a = far_field(lay, 1, nu)[1]  # the mirror sets' far-field factors towards +y (S, F, N)
+    seg = segments(ys, zs)
+    N = 2 * n
+    r = np.stack([seg["ny"], seg["nz"]], axis=-1)  # sway, heave normals (S, N, 2)
+    for k, eps in enumerate((-1.0, 1.0)):
+        # the wave of section 0's twin on section 1: B's system is section 0's own, its strengths on 1's mirror set
+        big = np.zeros((3, 2 * N, 2 * N), complex)
+        big[:, :N, :N] = dn_a[1]
+        big[:, :N, N:] = dn_b[1]
+        big[:, N:, N:] = dn_a[0]
+        rhs = np.concatenate([np.broadcast_to(r[1, :, k], (3, N)), eps * np.broadcast_to(r[0, :, k], (3, N))], -1) + 0j
+        x = np.linalg.solve(big, rhs[..., None])[..., 0]
+        c = np.einsum("fj,fj->f", towards_a[0], x[:, N:]) / np.einsum("fj,fj->f", towards_a[1], x[:, N:])
+        rhs[..., N:] *= c[:, None]
+        x = np.linalg.solve(big, rhs[..., None])[..., 0]
+        pot = np.einsum("fij,fj->fi", phi_a[1], x[:, :N]) + np.einsum("fij,fj->fi", phi_b[1], x[:, N:])
+        scale = np.abs(pot).max()
+        tol = 1e-8 if backend == "numpy" else 1e-6
+        assert np.abs(s3.potential[1, :, k] - pot).max() < tol * scale
+        # section 0 receives its own wave (index 0): the same system with its own blocks
+        big[:, :N, :N], big[:, :N, N:] = dn_a[0], dn_b[0]
+        rhs[..., :N] = r[0, :, k]
+        rhs[..., N:] = eps * r[0, :, k]
+        x = np.linalg.solve(big, rhs[..., None])[..., 0]
+        pot = np.einsum("fij,fj->fi", phi_a[0], x[:, :N]) + np.einsum("fij,fj->fi", phi_b[0], x[:, N:])
+        assert np.abs(s3.potential[0, :, k] - pot).max() < tol * scale
 
-    def rep(a):
-        return np.repeat(a, 3, axis=0)
 
-    src = {"ay": rep(-seg["ay"] - 4.0), "az": rep(seg["az"]), "by": rep(-seg["by"] - 4.0), "bz": rep(seg["bz"])}
-    field = (rep(seg["my"]), rep(seg["mz"]), rep(seg["ny"]), rep(seg["nz"]))
-    p, d = incident_field(field, src, sig.reshape(6, 2 * n, 2), nu.reshape(6), compiled=backend == "numba")
-    p_ref = np.einsum("sfij,sfjk->sfik", phi, sig).reshape(p.shape)
-    d_ref = np.einsum("sfij,sfjk->sfik", dn, sig).reshape(d.shape)
-    # the solver's far pairs take one or two points, the incident field two everywhere
-    assert np.abs(p - p_ref).max() < 1e-3 * np.abs(p_ref).max()
-    assert np.abs(d - d_ref).max() < 1e-3 * np.abs(d_ref).max()
+def test_s3_frequency_chunks_do_not_change_it():
+    """The frequencies go in chunks of bounded memory: one chunk per frequency gives the same S0, S3 and S2."""
+    from hullblend.hydrodynamics.coefficients import _check_contours, _one_way
+
+    y, z = semicircle(1.0, 8)
+    ys, zs = np.stack([y, 0.9 * y, 0.7 * y]), np.stack([z, 0.8 * z, 0.6 * z])
+    om = np.linspace(0.6, 3.0, 5)
+    c = _check_contours(ys, zs)
+    om2 = np.broadcast_to(om, (3, 5))
+    nu = om2**2 / G
+    si = np.full((3, 5), 1.5)
+    need = np.array([True, False, True])
+    quad = dict(n_gauss=4, far_gauss=1, near=2.0)
+    args = (c, om2, nu, need, ("heave",), 3.0, si, get_backend("numpy"), None, quad, RHO, np.array([1, 3]))
+    whole = _one_way(*args)
+    parts = _one_way(*args, max_chunk=1)
+    for a, b in zip(whole, parts):
+        assert np.abs(a.added_mass - b.added_mass).max() <= 1e-12 * np.abs(a.added_mass).max()
+        assert np.abs(a.potential - b.potential).max() <= 1e-12 * np.abs(a.potential).max()
 
 
 @pytest.mark.parametrize("backend", BACKENDS)
@@ -115,8 +161,10 @@ def test_s0_on_the_way_and_no_wave(backend):
     assert np.array_equal(s3.added_mass, s0.added_mass) and np.array_equal(s3.potential, s0.potential)
 
 
-def test_one_way_is_linear_in_the_fractional_origin():
-    """The one-way term is interpolated linearly between floor(i) and ceil(i): continuous in U and S."""
+def test_one_way_is_continuous_in_the_fractional_origin():
+    """The twin's strengths come from floor(i) and ceil(i), weighted 1 - frac(i) and frac(i): no step where i
+    crosses a section (continuous in U and S). At i = k +- 1e-9 the S3 potentials equal those at k to 1e-7 of
+    their largest value (the origins 0 and 1 give potentials 4.8 % apart: a step would show)."""
     y, z = semicircle(1.0, 8)
     ys, zs = np.stack([y, 0.9 * y, 0.7 * y]), np.stack([z, 0.8 * z, 0.6 * z])
     om = np.linspace(0.6, 3.0, 5)
@@ -125,8 +173,11 @@ def test_one_way_is_linear_in_the_fractional_origin():
         return one_way_coefficients(ys, zs, om, separation=3.0, source_index=np.full((3, 5), i),
                                     backend="numpy")[1].potential
 
-    mid = s3(0.25)
-    assert np.abs(mid - (0.75 * s3(0.0) + 0.25 * s3(1.0))).max() < 1e-10 * np.abs(mid).max()
+    at_1 = s3(1.0)
+    scale = np.abs(at_1).max()
+    for i in (1.0 - 1e-9, 1.0 + 1e-9):
+        assert np.abs(s3(i) - at_1).max() < 1e-7 * scale
+    assert np.abs(s3(0.0) - at_1).max() > 1e-2 * scale  # the origins differ (4.8 %): continuity is not trivial
     idx, w = origin_pairs(np.array([[0.25, np.nan, 2.0]]))
     assert idx.tolist() == [[[0, 1], [-1, -1], [2, 2]]] and w.tolist() == [[[0.75, 0.25], [0.0, 0.0], [1.0, 0.0]]]
 

@@ -123,9 +123,9 @@ NPL_MEASURED = {
 # the report's figures, held to 5 % so that a change of any scheme shows
 NPL_RATIOS = {
     (0.2, "none"): ([1.63, 0.62], [1.10, 0.54]), (0.2, "2d"): ([1.65, 0.94], [1.15, 1.36]),
-    (0.2, "one-way"): ([1.16, 0.70], [1.02, 1.33]), (0.2, "auto"): ([1.16, 0.70], [1.02, 1.33]),
+    (0.2, "one-way"): ([1.16, 0.70], [1.02, 1.34]), (0.2, "auto"): ([1.16, 0.70], [1.02, 1.34]),
     (0.53, "none"): ([1.24, 1.30, 0.96], [1.34, 2.16, 1.37]), (0.53, "2d"): ([1.06, 2.30, 1.15], [1.34, 3.43, 1.52]),
-    (0.53, "one-way"): ([0.90, 1.09, 1.44], [1.48, 2.62, 1.32]), (0.53, "auto"): ([0.90, 1.09, 1.44], [1.48, 2.62, 1.32]),
+    (0.53, "one-way"): ([0.90, 1.09, 1.43], [1.48, 2.62, 1.32]), (0.53, "auto"): ([0.90, 1.09, 1.43], [1.48, 2.62, 1.32]),
 }
 
 
@@ -137,7 +137,7 @@ def test_npl4b_per_scheme_vs_southampton_measurements():
     with the pitch lever of the section where it starts): auto cuts S2's over-prediction of the standing
     wave between the hulls (Southampton SSR 93) by 93 % (heave) and 33 % (pitch) of its excess over 1.
     At Fn 0.2 it is the closest in heave at both rows (1.16 and 0.70 against S2's 1.65 and 0.94, S0's
-    1.63 and 0.62); its pitch is 1.02 and 1.33 (S0 1.10, 0.54; S2 1.15, 1.36)."""
+    1.63 and 0.62); its pitch is 1.02 and 1.34 (S0 1.10, 0.54; S2 1.15, 1.36)."""
     import math
 
     from hullblend.conventions import GRAVITY as G
@@ -187,7 +187,7 @@ def test_wigley_catamaran_schemes_vs_van_t_veer_siregar(wigley):
     """The Wigley catamaran of van 't Veer & Siregar (1995; L 2.5 m, B 0.351 m, T 0.139 m), 20 x 20, 36 freq.
 
     Fn 0.30, H/B 2.10 (their Figs 11, 14: "with 2D interaction the results show high peaks", S3 and S0
-    lower): peak heave none 1.64 < auto 2.11 <= one-way 2.21 < 2d 3.76 (pitch 1.61, 2.20, 2.25, 3.01), with the
+    lower): peak heave none 1.64 < auto 2.11 <= one-way 2.20 < 2d 3.76 (pitch 1.61, 2.20, 2.25, 3.01), with the
     twin's wave driven by the motion of the section where it starts.
     Fn 0.45, H/B 3.14 (Figs 12, 15: S3 converges to S0 above omega_e ~7.4): auto's A33 and B33 equal S0's above
     omega_e sqrt(L/g) 7.4 (all interaction waves behind the stern), and its heave peak stays below 2d's

@@ -34,8 +34,9 @@ demihull. Coefficients are per demihull section; the pair's are twice these.
 A symmetric single section is solved the same way on its port half with its
 mirror in y = 0. That is the two-way scheme S2; S0 ignores the twin; the
 one-way scheme S3 (van 't Veer & Siregar 1995 eq. 2) is block-triangular: the
-twin's S0 sources of the section its wave comes from, as an incident field on
-the port section's right-hand side, two N x N solves (:mod:`.one_way`); and
+twin's S0 strengths of the section its wave comes from, on the twin block of the
+port section's own system, move to its right-hand side, and the same LU factors
+solve S0 and S3 (:mod:`.one_way`, compiled in :mod:`.numba_one_way`); and
 ``auto`` blends the three per section and frequency (:mod:`.strips`).
 
 Irregular frequencies are removed with a waterline lid (van 't Veer & Siregar
@@ -76,9 +77,10 @@ Modules, in import order (a module imports only those above it)::
     numba_wave      compiled wave-part kernel (numba, extra ``hullblend[fast]``)
     numba_layout    compiled layout builders
     numba_solve     compiled LAPACK solve, potentials and far-field amplitudes
+    numba_one_way   compiled S3: own systems factorised once, S0 and the twin-wave back-substitution
     backend_numba   the numba backend (imported only when selected)
     resonances      irregular_frequency_bound, water_column_resonance
-    one_way         S3: the twin's S0 sources of the origin section as an incident field
+    one_way         S3: the origin sections of the twin's wave (origin_pairs) and the method
     refinement      flagged bulb sections re-solved on subdivided contours
     coefficients    section_coefficients, one_way_coefficients and their frozen results
     strips          section_hydrodynamics of strip sections: S0, S2, S3 and the auto blend; the size limits

@@ -23,7 +23,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from ..conventions import TOL
-from . import numba_layout, numba_solve, numba_wave
+from . import numba_layout, numba_one_way, numba_solve, numba_wave
 from .backends import Problem, Solution, solve_systems
 from .kernel import k_table
 from .layout import Layout, MirroredHalf, far_field
@@ -176,6 +176,111 @@ class NumbaBackend:
                 potential[rows[:, :, None], pb[:, :, None], prob.modes[None, None, :], :] = pot
                 far[rows[:, :, None], pb[:, :, None], prob.modes[None, None, :], :] = farv
         return Solution(sources, potential, far, flagged)
+
+    def factor_own(self, lay: Layout, nu: np.ndarray, rhs: np.ndarray, keep: np.ndarray) -> tuple[Solution, dict]:
+        """S0 with the own set alone, its LU factors kept for :meth:`twin_wave` (:mod:`.numba_one_way`, pass 1).
+
+        Parameters
+        ----------
+        lay : Layout
+            With the mirror (twin) set; the own set may come from the port half.
+        nu : ndarray, shape (S, F)
+            Wave numbers, ascending along each row (the kernel's order).
+        rhs : ndarray, complex, shape (S, nb, K)
+            Body normal velocities of the modes.
+        keep : ndarray of int, shape (F,)
+            Index of the column among those where S2 is wanted too (its own-hull matrix is kept), -1 elsewhere.
+
+        Returns
+        -------
+        Solution
+            S0 (sources of the own panels).
+        dict
+            The state of pass 1 (LU factors, own potential matrices, kept matrices).
+        """
+        S, N = lay.length.shape
+        nbs, F, K = lay.nb, nu.shape[1], rhs.shape[-1]
+        n_keep = int(np.max(keep, initial=-1)) + 1
+        state = {"lu": np.empty((S, F, N, N), complex), "piv": np.zeros((S, F, N), np.intp),
+                 "pmat": np.empty((S, F, nbs, N), complex), "a_keep": np.empty((S, max(n_keep, 1), N, N), complex),
+                 "anorm": np.zeros((S, F)), "sources": np.zeros((S, F, K, N), complex),
+                 "potential": np.zeros((S, F, K, nbs), complex), "far": np.zeros((S, F, K, 2), complex),
+                 "est": np.zeros((S, F)), "failed": np.zeros((S, F), bool)}
+        block = max(1, SECTION_BLOCK * numba_wave.threads())
+        work = _Work(lay, min(block, S), F, False)
+        rank_phi, rank_dn, fnz_img = self._closed_form(lay, (1.0,))
+        b_all = np.zeros((S, N, K), complex)
+        b_all[:, :nbs] = rhs
+        for lo in range(0, S, block):
+            hi = min(S, lo + block)
+            if work.half is not None:
+                for k, part in enumerate(work.half):
+                    self._accumulate(lay.entries[0].half, k, nu, 1.0, part, lo, hi)
+            self._own(lay, nu, work, work.out, lo, hi)
+            numba_one_way.factor_own(work.out[0][: hi - lo], work.out[1][: hi - lo], rank_phi[lo:hi], rank_dn[lo:hi],
+                                     fnz_img[lo:hi], nu[lo:hi], b_all[lo:hi], lay.ff_y[0][lo:hi], lay.ff_z[lo:hi],
+                                     lay.ff_w[lo:hi], lay.ng, nbs, keep, state, lo)
+        state["rhs"] = b_all
+        state["keep"] = np.asarray(keep, np.intp)
+        state["n_keep"] = n_keep
+        return Solution(state["sources"], state["potential"], state["far"], self._bad(state)), state
+
+    @staticmethod
+    def _bad(out: dict) -> np.ndarray:
+        """Flags of a pass: failed, or the conditioning estimate non-finite or above the limit."""
+        return out["failed"] | ~np.isfinite(out["est"]) | (out["est"] > TOL.hydrodynamics.condition)
+
+    def twin_wave(self, lay: Layout, nu: np.ndarray, state: dict, sigma_b: np.ndarray, target: np.ndarray,
+                  wave: np.ndarray, eps: np.ndarray) -> tuple[Solution, Solution | None]:
+        """S3 by back-substitution with pass 1's factors, and S2 at its kept columns (:mod:`.numba_one_way`, pass 2).
+
+        Parameters
+        ----------
+        lay, nu
+            As :meth:`factor_own`.
+        state : dict
+            :meth:`factor_own`'s state.
+        sigma_b : ndarray, complex, shape (S, F, K, N)
+            The twin's strengths on the mirror set's panels (eps times the origin's S0 strengths).
+        target : ndarray, complex, shape (S, F, K)
+            The wave they must send towards the hull (the origin's, :mod:`.one_way`), but for the factor
+            e^{-i nu S}: sigma_B is scaled by target / sum_n sigma_B,n F-_n (F- the own far-field factors
+            towards -y), 1 where that sum vanishes.
+        wave : ndarray of bool, shape (S, F)
+            Where a twin wave arrives (elsewhere S3 is S0, copied).
+        eps : ndarray, shape (K,)
+            Twin symmetry of each mode (+1 heave, -1 sway and roll).
+
+        Returns
+        -------
+        Solution, Solution or None
+            S3 at every column; S2 at the kept columns (None if there are none).
+        """
+        S, N = lay.length.shape
+        nbs, F, K = lay.nb, nu.shape[1], sigma_b.shape[2]
+        n_keep = state["n_keep"]
+
+        def arrays(cols):
+            return {"sources": np.zeros((S, cols, K, N), complex), "potential": np.zeros((S, cols, K, nbs), complex),
+                    "far": np.zeros((S, cols, K, 2), complex), "est": np.zeros((S, cols)),
+                    "failed": np.zeros((S, cols), bool)}
+
+        out3, out2 = arrays(F), arrays(max(n_keep, 1))
+        block = max(1, SECTION_BLOCK * numba_wave.threads())
+        work = _Work(lay, min(block, S), F, False)
+        rank_phi, rank_dn, fnz_img = self._closed_form(lay, (0.0, 1.0))
+        for lo in range(0, S, block):
+            hi = min(S, lo + block)
+            self._accumulate(lay, 1, nu, 1.0, work.out, lo, hi)
+            numba_one_way.solve_twin_wave(
+                work.out[0][: hi - lo], work.out[1][: hi - lo], rank_phi[lo:hi], rank_dn[lo:hi], fnz_img[lo:hi],
+                nu[lo:hi], state["rhs"][lo:hi], sigma_b[lo:hi], target[lo:hi], wave[lo:hi], eps, lay.ff_y[0][lo:hi],
+                lay.ff_y[1][lo:hi],
+                lay.ff_z[lo:hi], lay.ff_w[lo:hi], lay.ng, nbs, state["keep"], state, out3, out2, lo)
+        sol3 = Solution(out3["sources"], out3["potential"], out3["far"], self._bad(out3))
+        if not n_keep:
+            return sol3, None
+        return sol3, Solution(out2["sources"], out2["potential"], out2["far"], self._bad(out2))
 
     @staticmethod
     def _closed_form(lay: Layout, weights: Sequence[float]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -18,7 +18,29 @@ from .backends import Problem, Solution, solve_systems
 from .kernel import k_exact, k_polar
 from .layout import Entries, Layout, entries_numpy, far_field, rankine_numpy
 
-__all__ = ["NumpyBackend", "wave_influences"]
+__all__ = ["NumpyBackend", "wave_factor", "wave_influences"]
+
+
+def wave_factor(sigma_b: np.ndarray, minus: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """The factor c of S3 (:mod:`.one_way`): target / sum_n sigma_B,n F-_n, 1 where that sum vanishes.
+
+    Parameters
+    ----------
+    sigma_b : ndarray, complex, shape (S, F, K, N)
+        The twin's strengths on the receiving section's mirror panels.
+    minus : ndarray, complex, shape (S, F, N)
+        The receiving section's own far-field factors towards -y (its mirror's towards +y, but
+        for the common factor e^{-i nu S}).
+    target : ndarray, complex, shape (S, F, K)
+        The origin's twin wave without that factor.
+
+    Returns
+    -------
+    ndarray, complex, shape (S, F, K); 1 where |sum| <= 1e-6 sum |sigma_B| |F-|.
+    """
+    have = np.einsum("sfkn,sfn->sfk", sigma_b, minus)
+    ok = np.abs(have) > 1e-6 * np.einsum("sfkn,sfn->sfk", np.abs(sigma_b), np.abs(minus))
+    return np.where(ok, target / np.where(ok, have, 1.0), 1.0)
 
 
 def wave_influences(ent: Entries, nu: np.ndarray, green: str, S: int, N: int) -> tuple[np.ndarray, np.ndarray]:
@@ -138,6 +160,54 @@ class NumpyBackend:
                 ff = sum(w * factors[k][side] for k, w in enumerate(prob.weights))
                 far[:, :, prob.modes, side] = np.einsum("sfj,sfjm->sfm", ff, sigma)
         return Solution(sources, potential, far, flagged)
+
+    def factor_own(self, lay: Layout, nu: np.ndarray, rhs: np.ndarray, keep: np.ndarray) -> tuple[Solution, dict]:
+        """S0 with the own set alone (dense solve); the state for :meth:`twin_wave` (see the numba backend's)."""
+        S, N = lay.length.shape
+        phi0, dn0 = self.influences(lay, nu, (1.0,))
+        b = np.zeros((S, nu.shape[1], N, rhs.shape[-1]), complex)
+        b[:, :, : lay.nb] = rhs[:, None]
+        sigma, bad = solve_systems(dn0, b)
+        factors = far_field(lay, 0, nu)
+        far = np.stack([np.einsum("sfj,sfjm->sfm", fac, sigma) for fac in factors], axis=-1)
+        sol = Solution(sigma.transpose(0, 1, 3, 2), np.einsum("sfij,sfjm->sfmi", phi0, sigma), far, bad)
+        return sol, {"phi0": phi0, "dn0": dn0, "b": b, "keep": np.asarray(keep, np.intp), "bad": bad, "sol0": sol}
+
+    def twin_wave(self, lay: Layout, nu: np.ndarray, state: dict, sigma_b: np.ndarray, target: np.ndarray,
+                  wave: np.ndarray, eps: np.ndarray) -> tuple[Solution, Solution | None]:
+        """S3 (r - G_AB c sigma_B, dense solve) and S2 at the kept columns; see the numba backend's."""
+        phi1, dn1 = self.influences(lay, nu, (0.0, 1.0))
+        phi0, dn0, b = state["phi0"], state["dn0"], state["b"]
+        f0 = far_field(lay, 0, nu)
+        sigma_b = sigma_b * wave_factor(sigma_b, f0[0], target)[..., None]
+        sb = np.swapaxes(sigma_b, -1, -2)  # (S, F, N, K)
+        sigma3, bad3 = solve_systems(dn0, b - dn1 @ sb)
+        f1 = far_field(lay, 1, nu)
+        far3 = np.stack([np.einsum("sfj,sfjm->sfm", fac, sigma3) for fac in f0], axis=-1)
+        pot3 = np.einsum("sfij,sfjm->sfmi", phi0, sigma3) + np.einsum("sfij,sfjm->sfmi", phi1, sb)
+        sol0 = state["sol0"]
+        w4 = wave[:, :, None, None]
+        sol3 = Solution(np.where(w4, sigma3.transpose(0, 1, 3, 2), sol0.sources), np.where(w4, pot3, sol0.potential),
+                        np.where(w4, far3, sol0.far_field), np.where(wave, bad3 | state["bad"], state["bad"]))
+        cols = np.flatnonzero(state["keep"] >= 0)
+        if not cols.size:
+            return sol3, None
+        cols = cols[np.argsort(state["keep"][cols])]
+        S, N = lay.length.shape
+        K = sb.shape[-1]
+        src2 = np.zeros((S, cols.size, K, N), complex)
+        pot2 = np.zeros((S, cols.size, K, lay.nb), complex)
+        far2 = np.zeros((S, cols.size, K, 2), complex)
+        bad2 = np.zeros((S, cols.size), bool)
+        for e in np.unique(eps):
+            k = np.flatnonzero(eps == e)
+            sigma, bad = solve_systems(dn0[:, cols] + e * dn1[:, cols], b[:, cols][..., k])
+            bad2 |= bad
+            src2[:, :, k] = sigma.transpose(0, 1, 3, 2)
+            pot2[:, :, k] = np.einsum("sfij,sfjm->sfmi", phi0[:, cols] + e * phi1[:, cols], sigma)
+            for side in (0, 1):
+                far2[:, :, k, side] = np.einsum("sfj,sfjm->sfm", f0[side][:, cols] + e * f1[side][:, cols], sigma)
+        return sol3, Solution(src2, pot2, far2, bad2)
 
     def work_per_frequency(self, lay: Layout, problems: Sequence[Problem]) -> int:
         """Work-array elements per frequency: the entries' temporaries and the dense matrices."""

@@ -11,16 +11,18 @@ systems. It supplies:
   :class:`Problem` at every (section, frequency), returned as body potentials,
   far-field amplitudes and a flag (:class:`Solution`);
 - ``work_per_frequency(lay, problems)``: the work-array size per frequency,
-  to cut the frequencies into chunks.
+  to cut the frequencies into chunks;
+- ``factor_own(lay, nu, rhs, keep)`` and ``twin_wave(lay, nu, state, sigma_b,
+  target, wave, eps)``: the one-way scheme S3 (:mod:`.one_way`): S0 with the own set's
+  systems factorised and kept, then the twin's strengths sigma_B on the twin
+  block moved to the right-hand side and solved with the same factors (and S2
+  at the columns ``keep`` names, from the same two blocks).
 
 A *problem* is the set of systems of one weighting of the source sets: the own
 hull alone (weights (1,)), or the own hull plus its mirror set times eps (+1
 symmetric, -1 antisymmetric: the twin's heave, and its sway and roll about the
 twin's centre; or the mirror of a symmetric section in y = 0), solved for the
-right-hand sides of some of the modes. The right-hand sides are complex, so a
-problem may also carry a known incident field (the one-way scheme S3 of
-van 't Veer & Siregar 1995: the second demihull's system with the first one's
-sources, taken from another section, on its right-hand side).
+right-hand sides of some of the modes.
 
 Backends: ``"numpy"`` (:mod:`.backend_numpy`; K(q) tabulated or exact) and
 ``"numba"`` (:mod:`.backend_numba`, compiled, extra ``hullblend[fast]``;
@@ -113,6 +115,11 @@ class Backend(Protocol):
     def solve(self, lay: Layout, nu: np.ndarray, problems: Sequence[Problem], rhs: np.ndarray) -> Solution: ...
 
     def work_per_frequency(self, lay: Layout, problems: Sequence[Problem]) -> int: ...
+
+    def factor_own(self, lay: Layout, nu: np.ndarray, rhs: np.ndarray, keep: np.ndarray) -> tuple[Solution, dict]: ...
+
+    def twin_wave(self, lay: Layout, nu: np.ndarray, state: dict, sigma_b: np.ndarray, target: np.ndarray,
+                  wave: np.ndarray, eps: np.ndarray) -> tuple[Solution, Solution | None]: ...
 
 
 def get_backend(name: str = "auto", green: str = "table") -> Backend:

@@ -6,8 +6,8 @@ choose the symmetry (half section, twin from the port half), build the layout,
 solve the problems of every frequency chunk on the chosen backend, and turn
 potentials into forces with the energy check. It returns a frozen
 :class:`SectionCoefficients`. The one-way scheme S3 (van 't Veer & Siregar 1995)
-goes its own way (:mod:`.one_way`): every section's S0 system on the full
-contour, then the second solve with the twin's S0 sources as an incident field;
+goes its own way (:mod:`.one_way`): every section's own system factorised once,
+S0 solved with it, then S3 with the twin's S0 strengths on its right-hand side;
 :func:`one_way_coefficients` returns both. :class:`SectionHydrodynamics` is the
 result of :func:`~.strips.section_hydrodynamics` (strip sections).
 """
@@ -24,9 +24,9 @@ from ..conventions import GRAVITY, RHO_SEA_WATER, TOL
 from ..errors import HullInputError, check_number
 from ..geometry import check_separation, read_only
 from ..sections import is_symmetric, node_arrays
-from .backends import Backend, Problem, get_backend, solve_systems
-from .layout import NEAR, Layout, build_layout, far_field, mode_normals, segments, with_lid
-from .one_way import incident_field, origin_pairs
+from .backends import Backend, Problem, get_backend
+from .layout import NEAR, Layout, build_layout, mode_normals, segments
+from .one_way import origin_pairs
 from .resonances import irregular_frequency_bound
 
 __all__ = ["MODES", "INTERACTIONS", "SectionCoefficients", "SectionHydrodynamics", "check_omega",
@@ -346,124 +346,129 @@ def _energy_mismatch(damping: np.ndarray, far: np.ndarray, om: np.ndarray, rho: 
     return mismatch.any(axis=2)
 
 
-def _one_way_group(c: _Contours, g: np.ndarray, nu: np.ndarray, use_lid: bool, modes: tuple[str, ...],
-                   sep: float, be: Backend, n_lid: int | None, quad: dict, mirror: bool = False) -> dict:
-    """S0 of the sections ``g`` on full contours: layout (with the twin's mirror set if ``mirror``), dense
-    own-set influences, sources, segments."""
-    nb = c.y.shape[1] - 1
-    nl = (2 * max(1, nb // 8) if n_lid is None else int(n_lid)) if use_lid else 0
-    lay = build_layout(c.y[g], c.z[g], be, n_lid=nl, twin_shift=sep if mirror else None, nu_min=float(nu.min()),
-                       nu_max=float(nu.max()), **quad)
-    phi, dn = be.influences(lay, nu[g], (1.0,))
-    rhs = np.zeros(dn.shape[:3] + (len(modes),), complex)
-    rhs[:, :, :nb] = mode_normals(lay.field_y[:, :nb], lay.field_z[:, :nb], lay.field_ny[:, :nb],
-                                  lay.field_nz[:, :nb], modes, sep / 2)[:, None]
-    sigma, bad = solve_systems(dn, rhs)
-    body = segments(c.y[g], c.z[g])
-    seg = with_lid(c.y[g], body, nl) if nl else body
-    return {"lay": lay, "phi": phi, "dn": dn, "rhs": rhs, "sigma": sigma, "bad": bad, "seg": seg, "nl": nl}
+def _one_way_group(c: _Contours, g: np.ndarray, nu: np.ndarray, use_lid: bool, modes: tuple[str, ...], sep: float,
+                   be: Backend, n_lid: int | None, quad: dict) -> dict:
+    """The layout of the sections ``g`` with the twin's mirror set (own set from the port half where it can),
+    their mode normals and segments (:func:`_one_way`)."""
+    cg = _Contours(c.y[g], c.z[g], c.closed, c.scale)
+    plan = _plan(cg, modes, sep, True, use_lid, n_lid, True, be)
+    lay = _layout(cg, plan, sep, nu[g], be, quad["n_gauss"], quad["far_gauss"], quad["near"])
+    rhs = mode_normals(lay.field_y[:, :lay.nb], lay.field_z[:, :lay.nb], lay.field_ny[:, :lay.nb],
+                       lay.field_nz[:, :lay.nb], modes, sep / 2).astype(complex)
+    return {"g": g, "cg": cg, "lay": lay, "rhs": rhs, "nl": plan.n_lid}
 
 
-def _twin_sources(solved: list[tuple[np.ndarray, dict]], S: int, F: int, modes: tuple[str, ...],
-                  sep: float) -> tuple[dict, np.ndarray]:
-    """The twin's S0 source segments in the port hull's frame (y' = -y - S) and strengths eps sigma, padded.
+def _twin_strengths(solved: list[dict], sol0: list, index: np.ndarray, weight: np.ndarray, eps: np.ndarray,
+                    S: int) -> list[tuple[np.ndarray, np.ndarray]]:
+    """The twin's strengths on each group's mirror panels and the wave they must send (:mod:`.one_way`).
 
-    Returns the segment ends (S, N_max) and the strengths (S, F, N_max, n_modes); the padding
-    segments have zero length (they induce nothing).
+    sigma_B = eps sum_e w_e sigma_S0(i_e) over the origin pairs (i_e, w_e): panel n of the origin
+    goes to panel n of the receiving section's mirror set (the same body panels; a lid panel only
+    where both have a lid: every lid has the same panel count). The wave the origin's own twin
+    sends towards A is eps sum_e w_e A-(i_e) e^{-i nu S}, A- the S0 far-field amplitude towards
+    -y (the mirror y' = -y - S turns the factor towards -y into the mirror's towards +y times
+    e^{-i nu S}; Newman 1977 sec. 6.17); the backend scales sigma_B by one complex factor c so that
+    its wave towards A is that (``twin_wave``): the arriving wave keeps the origin's amplitude and
+    phase however the sections differ (c = 1 at zero speed, i = j). Returns per group
+    (sigma_B (S_g, F, K, N_g), the wave without the common factor e^{-i nu S} (S_g, F, K)).
     """
-    n_max = max(d["sigma"].shape[2] for _, d in solved)
-    ends = {k: np.zeros((S, n_max)) for k in ("ay", "az", "by", "bz")}
-    ends["az"][:] = ends["bz"][:] = -1.0
-    ends["ay"][:] = ends["by"][:] = -sep
-    strength = np.zeros((S, F, n_max, len(modes)), complex)
-    eps = np.array([MODES[m] for m in modes], float)
-    for g, d in solved:
-        n = d["sigma"].shape[2]
-        for k in ("ay", "by"):
-            ends[k][g, :n] = -d["seg"][k] - sep
-        for k in ("az", "bz"):
-            ends[k][g, :n] = d["seg"][k]
-        strength[g, :, :n] = d["sigma"] * eps
-    return ends, strength
-
-
-def _two_way_dense(d: dict, cg: _Contours, nu: np.ndarray, om: np.ndarray, cols: np.ndarray, modes: tuple[str, ...],
-                   sep: float, be: Backend, rho: float) -> SectionCoefficients:
-    """S2 at the frequency columns ``cols`` from the S0 group's layout and its twin mirror set (dense solve).
-
-    The same system as :func:`section_coefficients` with ``interaction="2d"`` (own set plus eps times the
-    mirror set, per symmetry group of the modes; Lee, Jones & Bedel 1971), for ``auto``'s few S2 columns.
-    """
-    lay, nb = d["lay"], d["lay"].nb
-    nu_c = np.ascontiguousarray(nu[:, cols])
-    phi_m, dn_m = be.influences(lay, nu_c, (0.0, 1.0))
-    own = [far_field(lay, 0, nu_c), far_field(lay, 1, nu_c)]
-    sym = np.array([MODES[m] for m in modes])
-    S, F = nu_c.shape
-    potential = np.zeros((S, F, len(modes), nb), complex)
-    far = np.zeros((S, F, len(modes), 2), complex)
-    bad = np.zeros((S, F), bool)
-    for eps in np.unique(sym):
-        k = np.flatnonzero(sym == eps)
-        sigma, bad_e = solve_systems(d["dn"][:, cols] + eps * dn_m, d["rhs"][:, cols][..., k])
-        bad |= bad_e
-        potential[:, :, k] = np.einsum("sfij,sfjm->sfmi", d["phi"][:, cols] + eps * phi_m, sigma)
-        for side in (0, 1):
-            far[:, :, k, side] = np.einsum("sfj,sfjm->sfm", own[0][side] + eps * own[1][side], sigma)
-    plan = _Plan(False, True, (), d["nl"], sep / 2)
-    added_mass, damping, panels = _forces(potential, cg, plan, modes, om[:, cols], rho, coupled=False)
-    flagged = bad | _energy_mismatch(damping, far, om[:, cols], rho, True)
-    return SectionCoefficients(omega=om[:, cols], modes=modes, added_mass=added_mass, damping=damping,
-                               potential=potential, far_field=far, flagged=flagged, **panels)
+    F, K = index.shape[1], eps.size
+    n_max = max(d["lay"].length.shape[1] for d in solved)
+    sig0 = np.zeros((S, F, K, n_max), complex)
+    wave0 = np.zeros((S, F, K), complex)  # each section's S0 amplitude towards -y
+    for d, sol in zip(solved, sol0):
+        sig0[d["g"], :, :, : sol.sources.shape[-1]] = sol.sources
+        wave0[d["g"]] = sol.far_field[..., 0]
+    out = []
+    f_idx = np.arange(F)[None, :]
+    for d in solved:
+        gidx = np.flatnonzero(d["g"])
+        n = d["lay"].length.shape[1]
+        sb = np.zeros((gidx.size, F, K, n), complex)
+        want = np.zeros((gidx.size, F, K), complex)
+        for e in (0, 1):
+            w = weight[gidx, :, e]
+            origin = np.where(w > 0, index[gidx, :, e], 0)
+            sb += w[:, :, None, None] * sig0[origin, f_idx, :, :n]
+            want += w[:, :, None] * wave0[origin, f_idx]
+        out.append((sb * eps[None, None, :, None], want * eps))
+    return out
 
 
 def _one_way(c: _Contours, om: np.ndarray, nu: np.ndarray, need: np.ndarray, modes: tuple[str, ...], sep: float,
-             source_index: np.ndarray, be: Backend, n_lid: int | None, quad: dict, green: str,
-             rho: float, two_way: np.ndarray | None = None) -> tuple[SectionCoefficients, ...]:
-    """S0 and S3 (van 't Veer & Siregar 1995 eq. 2) of twin sections: two N x N solves per (section, frequency).
+             source_index: np.ndarray, be: Backend, n_lid: int | None, quad: dict,
+             rho: float, two_way: np.ndarray | None = None,
+             max_chunk: int = 4_000_000) -> tuple[SectionCoefficients, ...]:
+    """S0 and S3 (van 't Veer & Siregar 1995 eq. 2) of twin sections: one factorisation per (section, frequency).
 
-    :mod:`.one_way`: every section's S0 system is solved on its full contour; the twin's S0
-    sources of the origin sections floor(i), ceil(i) of ``source_index`` (S, F), mirrored,
-    give the incident field on section j, combined linearly in frac(i); the second solve
-    takes the same matrix with that field on its right-hand side (NaN: no wave, S0). Far
-    fields are those of the port hull's own sources; the energy check is not applied to S3
-    (one-way coupling does not conserve energy: the twin's outgoing wave is not reflected).
+    :mod:`.one_way`: every section's own-hull system G_AA is factorised and solved for S0; the
+    twin's strengths sigma_B are the origin sections' S0 strengths (floor(i), ceil(i) of
+    ``source_index`` (S, F), combined linearly in frac(i); NaN: no wave, sigma_B = 0 and S3 =
+    S0), and S3 solves G_AA sigma_A = r - G_AB sigma_B with the same factors, G_AB the twin
+    block of the section itself. Far fields are those of the port hull's own sources; the
+    energy check is not applied to S3 (one-way coupling does not conserve energy: the twin's
+    outgoing wave is not reflected). ``two_way``: frequency columns where S2 is also solved
+    (G_AA + eps G_AB, from the same layout and own-hull matrices).
     """
     S, F = nu.shape
-    mirror = two_way is not None and np.size(two_way) > 0
-    solved = [(g, _one_way_group(c, g, nu, bool(lid_), modes, sep, be, n_lid, quad, mirror))
+    eps = np.array([MODES[m] for m in modes], float)
+    cols2 = np.asarray([] if two_way is None else two_way, np.intp)
+    keep = np.full(F, -1, np.intp)
+    keep[cols2] = np.arange(cols2.size)
+    solved = [_one_way_group(c, g, nu, bool(lid_), modes, sep, be, n_lid, quad)
               for g, lid_ in ((need, True), (~need, False)) if np.any(g)]
-    ends, strength = _twin_sources(solved, S, F, modes, sep)
     index, weight = origin_pairs(source_index)
-    parts0, parts3, parts2 = [], [], []
-    for g, d in solved:
-        lay, nb = d["lay"], d["lay"].nb
-        gidx = np.flatnonzero(g)
-        jj, ff, ee = np.nonzero(weight[gidx] > 0)
-        ii, ww = index[gidx][jj, ff, ee], weight[gidx][jj, ff, ee]
-        field = tuple(a[jj] for a in (lay.field_y, lay.field_z, lay.field_ny, lay.field_nz))
-        p_inc, d_inc = incident_field(field, {k: v[ii] for k, v in ends.items()}, strength[ii, ff],
-                                      nu[gidx[jj], ff], green=green,
-                                      compiled=be.name == "numba", pair=jj * S + ii)
-        inc_dn = np.zeros_like(d["rhs"])
-        inc_phi = np.zeros(d["rhs"].shape[:2] + (nb, len(modes)), complex)
-        np.add.at(inc_dn, (jj, ff), ww[:, None, None] * d_inc)
-        np.add.at(inc_phi, (jj, ff), ww[:, None, None] * p_inc[:, :nb])
-        sig3, bad3 = solve_systems(d["dn"], d["rhs"] - inc_dn)
-        factors = far_field(lay, 0, nu[g])
-        cg = _Contours(c.y[g], c.z[g], c.closed, c.scale)
-        if mirror:
-            parts2.append((g, _two_way_dense(d, cg, nu[g], om[g], np.asarray(two_way), modes, sep, be, rho)))
-        plan = _Plan(False, False, (), d["nl"], sep / 2)
-        for sigma, inc, bad, parts, check in ((d["sigma"], np.zeros_like(inc_phi), d["bad"], parts0, True),
-                                             (sig3, inc_phi, d["bad"] | bad3, parts3, False)):
-            potential = np.einsum("sfij,sfjm->sfmi", d["phi"], sigma) + np.moveaxis(inc, -1, -2)
-            far = np.stack([np.einsum("sfj,sfjm->sfm", fac, sigma) for fac in factors], axis=-1)
-            added_mass, damping, panels = _forces(potential, cg, plan, modes, om[g], rho, coupled=True)
-            flagged = bad | (_energy_mismatch(damping, far, om[g], rho, False) if check else False)
-            parts.append((g, SectionCoefficients(omega=om[g], modes=modes, added_mass=added_mass, damping=damping,
-                                                 potential=potential, far_field=far, flagged=flagged, **panels)))
-    return (_merge(parts0, S), _merge(parts3, S)) + ((_merge(parts2, S),) if mirror else ())
+    K = len(modes)
+    res = {name: [{"sources": None, "potential": np.zeros((int(d["g"].sum()), nf, K, d["lay"].nb), complex),
+                   "far": np.zeros((int(d["g"].sum()), nf, K, 2), complex),
+                   "flagged": np.zeros((int(d["g"].sum()), nf), bool)} for d in solved]
+           for name, nf in (("s0", F), ("s3", F), ("s2", cols2.size))}
+    order = np.argsort(nu[0], kind="stable")  # the kernel's ascending order (the same grid for every section)
+    per_freq = sum(int(d["g"].sum()) * d["lay"].length.shape[1] * (2 * d["lay"].length.shape[1] + d["lay"].nb)
+                   for d in solved) + max(be.work_per_frequency(d["lay"], (Problem((1.0,), np.arange(K)),))
+                                          for d in solved)
+    chunk = max(1, int(max_chunk // max(per_freq, 1)))
+    for f0 in range(0, F, chunk):
+        fs = order[f0:f0 + chunk]
+        kc = keep[fs]
+        local = np.full(fs.size, -1, np.intp)
+        local[kc >= 0] = np.arange(int(np.sum(kc >= 0)))
+        states = [be.factor_own(d["lay"], np.ascontiguousarray(nu[d["g"]][:, fs]), d["rhs"], local) for d in solved]
+        sig_b = _twin_strengths(solved, [st[0] for st in states], index[:, fs], weight[:, fs], eps, S)
+        wave = np.any(weight[:, fs] > 0, axis=-1)
+        for d, (sol0, st), (sb, want), r0, r3, r2 in zip(solved, states, sig_b, res["s0"], res["s3"], res["s2"]):
+            sol3, sol2 = be.twin_wave(d["lay"], np.ascontiguousarray(nu[d["g"]][:, fs]), st, sb, want, wave[d["g"]],
+                                      eps)
+            for sol, r, cols in ((sol0, r0, fs), (sol3, r3, fs), (sol2, r2, kc[kc >= 0])):
+                if sol is None:
+                    continue
+                r["potential"][:, cols] = sol.potential
+                r["far"][:, cols] = sol.far_field
+                r["flagged"][:, cols] = sol.flagged
+    out = []
+    for name in ("s0", "s3", "s2"):
+        if name == "s2" and not cols2.size:
+            continue
+        parts = []
+        cols = cols2 if name == "s2" else np.arange(F)
+        for d, r in zip(solved, res[name]):
+            g = d["g"]
+            plan = _Plan(False, False, (), d["nl"], sep / 2)
+            added_mass, damping, panels = _forces(r["potential"], d["cg"], plan, modes, om[g][:, cols], rho,
+                                                  coupled=name != "s2")
+            flagged = r["flagged"].copy()
+            if name != "s3":
+                flagged |= _energy_mismatch(damping, r["far"], om[g][:, cols], rho, name == "s2")
+            bad = ~(np.isfinite(added_mass).all(axis=(2, 3)) & np.isfinite(damping).all(axis=(2, 3)))
+            flagged |= bad
+            pot, far = r["potential"], r["far"]
+            for arr in (added_mass, damping, pot, far):
+                arr[bad] = 0.0
+            parts.append((g, SectionCoefficients(omega=om[g][:, cols], modes=modes, added_mass=added_mass,
+                                                 damping=damping, potential=pot, far_field=far, flagged=flagged,
+                                                 **panels)))
+        out.append(_merge(parts, S))
+    return tuple(out)
 
 
 def _setup(y_nodes, z_nodes, omega, modes, separation, interaction, lid, n_gauss, far_gauss, near, backend, green,
@@ -508,7 +513,7 @@ def one_way_coefficients(
     si = np.broadcast_to(np.arange(S, dtype=float)[:, None], om.shape) if source_index is None \
         else _check_source_index(source_index, om.shape)
     quad = dict(n_gauss=int(n_gauss), far_gauss=int(far_gauss), near=float(near))
-    return _one_way(c, om, nu, need, modes, sep, si, be, n_lid, quad, green, rho, two_way)
+    return _one_way(c, om, nu, need, modes, sep, si, be, n_lid, quad, rho, two_way)
 
 
 def section_coefficients(
@@ -548,7 +553,7 @@ def section_coefficients(
         Twin centre spacing S, m; the contour is the port demihull at y = +S/2.
     interaction : {"none", "2d", "one-way"}
         Ignore the twin (S0), include it two ways (S2, 2D), or one way (S3, van 't Veer &
-        Siregar 1995 eq. 2: the twin's S0 sources of the origin section as an incident field,
+        Siregar 1995 eq. 2: the twin's S0 strengths of the origin section on the right-hand side,
         :mod:`.one_way`).
     lid : {True, False, "always"}
         Waterline lid against irregular frequencies: True puts it on the sections whose

@@ -66,7 +66,7 @@ MAX_FREQUENCIES = 1000
 MAX_STRIP_LAYOUT = 500_000
 #: Most n_freq x n_sections x n_segments^2: the frequencies are solved in chunks of bounded memory, so the
 #: product bounds the time: one (2 M)^2 influence matrix per section and frequency, ~10 us per unit measured
-#: (S2 catamaran, 2 cores; "auto" ~3x): ~8 min at the limit, against 3 s at the default 36 x 20 x 20^2.
+#: (S2 catamaran, 2 cores; "auto" the same): ~8 min at the limit, against 3 s at the default 36 x 20 x 20^2.
 MAX_STRIP_WORK = 50_000_000
 
 

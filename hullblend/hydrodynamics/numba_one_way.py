@@ -1,0 +1,371 @@
+r"""Compiled (numba) one-way scheme S3: the S0 systems factorised once, then the twin's wave on the right-hand side.
+
+van 't Veer & Siregar (1995) eq. 2 for the twin section j (port hull A, twin B)::
+
+    G_AA sigma_A = r_A - G_AB sigma_B
+
+with sigma_B the twin's S0 strengths of the section its wave comes from (:mod:`.one_way`).
+Two passes over the sections of a frequency chunk, in parallel over sections:
+
+1. :func:`factor_own`: the own-hull matrix G_AA (the kernel's wave part plus the
+   closed-form parts), its LU factors (partial pivoting, kept), the S0 solve, the
+   S0 potentials and far-field amplitudes, and the potential matrix of the own set
+   (kept for pass 2); at the columns where S2 is also wanted, a copy of G_AA.
+2. :func:`solve_twin_wave`: the twin block G_AB of the same section (wave part plus
+   closed form), the right-hand side r - G_AB sigma_B, the back-substitution with the
+   kept LU factors (O(N^2), no second factorisation), the S3 potentials
+   (own set times sigma_A plus the twin block times sigma_B); and at the S2
+   columns the two-way system G_AA + eps G_AB by LAPACK (Lee, Jones & Bedel 1971).
+
+The LU is written here (LAPACK's factors are not reachable from numba): Doolittle
+with partial pivoting on |re| + |im|, row-major. A zero pivot marks the system failed
+(sources zero, flagged). Importing this module needs numba (extra ``hullblend[fast]``).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from .numba_wave import sincos
+
+__all__ = ["factor_own", "solve_twin_wave"]
+
+_FAST_FINITE = {"nsz", "arcp", "contract", "reassoc"}  # fastmath without nnan/ninf: isfinite must keep working
+
+
+@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
+def _mod(c: complex) -> float:
+    return math.sqrt(c.real * c.real + c.imag * c.imag)
+
+
+@numba.njit(cache=True, fastmath=_FAST_FINITE)
+def lu_factor(a: np.ndarray, piv: np.ndarray) -> bool:
+    """LU factors of the square complex matrix ``a`` in place (unit lower L below the diagonal), pivots ``piv``.
+
+    Returns False at a zero pivot (the matrix is singular).
+    """
+    n = a.shape[0]
+    for k in range(n):
+        p = k
+        best = abs(a[k, k].real) + abs(a[k, k].imag)
+        for i in range(k + 1, n):
+            v = abs(a[i, k].real) + abs(a[i, k].imag)
+            if v > best:
+                best = v
+                p = i
+        piv[k] = p
+        if best == 0.0:
+            return False
+        if p != k:
+            for j in range(n):
+                t = a[k, j]
+                a[k, j] = a[p, j]
+                a[p, j] = t
+        inv = 1.0 / a[k, k]
+        for i in range(k + 1, n):
+            m = a[i, k] * inv
+            a[i, k] = m
+            mr, mi = m.real, m.imag
+            for j in range(k + 1, n):
+                u = a[k, j]
+                a[i, j] = a[i, j] - complex(mr * u.real - mi * u.imag, mr * u.imag + mi * u.real)
+    return True
+
+
+@numba.njit(cache=True, fastmath=_FAST_FINITE)
+def lu_solve(a: np.ndarray, piv: np.ndarray, b: np.ndarray) -> None:
+    """Solve with the factors of :func:`lu_factor`: ``b`` (n, K) is overwritten by the solution."""
+    n = a.shape[0]
+    K = b.shape[1]
+    for k in range(n):
+        p = piv[k]
+        if p != k:
+            for c in range(K):
+                t = b[k, c]
+                b[k, c] = b[p, c]
+                b[p, c] = t
+    for c in range(K):
+        for i in range(n):
+            acc = b[i, c]
+            for j in range(i):
+                acc -= a[i, j] * b[j, c]
+            b[i, c] = acc
+        for i in range(n - 1, -1, -1):
+            acc = b[i, c]
+            for j in range(i + 1, n):
+                acc -= a[i, j] * b[j, c]
+            b[i, c] = acc / a[i, i]
+
+
+@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
+def _far_factors(s_, f, nu, ffy, ffz, ffw, ng, ff):
+    """Far-field factors 2 pi i int e^{nu zeta - i nu eta} ds (y -> -inf) of every source panel into ``ff``."""
+    N = ff.shape[0]
+    v = nu[s_, f]
+    for j in range(N):
+        ec = 0.0
+        es = 0.0
+        for g in range(ng):
+            q = j * ng + g
+            e = 2.0 * math.pi * math.exp(v * ffz[s_, q]) * ffw[s_, q]
+            sa, ca = sincos(v * ffy[s_, q])
+            ec += e * ca
+            es += e * sa
+        ff[j] = complex(es, ec)  # y -> -inf: es + i ec; y -> +inf: -es + i ec
+
+
+@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
+def _far_amplitudes(ff, x, k, far, s_, f):
+    """far[s_, f, k] = (A-, A+) of the strengths x[:, k] from the factors ff towards -y (A+ uses -Re + i Im)."""
+    am = 0j
+    ap = 0j
+    for j in range(ff.shape[0]):
+        am += ff[j] * x[j, k]
+        ap += complex(-ff[j].real, ff[j].imag) * x[j, k]
+    far[s_, f, k, 0] = am
+    far[s_, f, k, 1] = ap
+
+
+@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
+def _norm1(x, n, K):
+    """Largest column 1-norm of x[:n, :K]."""
+    out = 0.0
+    for k in range(K):
+        acc = 0.0
+        for i in range(n):
+            acc += _mod(x[i, k])
+        out = max(out, acc)
+    return out
+
+
+@numba.njit(cache=True, parallel=True, fastmath=_FAST_FINITE)
+def _factor_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, ffy, ffz, ffw, ng, nb, keep, lu, piv, pmat, a_keep,
+                anorm, sources, potential, far, est, failed):
+    S, F = nu.shape
+    N = rhs.shape[1]
+    K = rhs.shape[2]
+    for s_ in numba.prange(S):
+        b = np.empty((N, K), np.complex128)
+        ff = np.empty(N, np.complex128)
+        tdt = np.empty((F, N * N), np.complex128)  # the wave part frequency-major: contiguous rows below
+        for p in range(N * N):
+            for f in range(F):
+                tdt[f, p] = td[s_, p, f]
+        for p in range(nb * N):
+            for f in range(F):
+                pmat[s_, f, p // N, p % N] = tp[s_, p, f] + rank_phi[s_, p]
+        for f in range(F):
+            a = lu[s_, f]
+            tn = 2.0 * nu[s_, f]
+            row = tdt[f]
+            for i in range(N):
+                for j in range(N):
+                    p = i * N + j
+                    a[i, j] = row[p] + (rank_dn[s_, p] + tn * fnz_img[s_, p])
+            if keep[f] >= 0:
+                a_keep[s_, keep[f]] = a
+            an = _norm1(a, N, N)
+            anorm[s_, f] = an
+            for i in range(N):
+                for k in range(K):
+                    b[i, k] = rhs[s_, i, k]
+            bn = _norm1(b, N, K)
+            if not lu_factor(a, piv[s_, f]):
+                failed[s_, f] = True
+                continue
+            lu_solve(a, piv[s_, f], b)
+            est[s_, f] = an * _norm1(b, N, K) / (bn if bn > 0 else 1.0)
+            for k in range(K):
+                for j in range(N):
+                    sources[s_, f, k, j] = b[j, k]
+                for i in range(nb):
+                    acc = 0j
+                    for j in range(N):
+                        acc += pmat[s_, f, i, j] * b[j, k]
+                    potential[s_, f, k, i] = acc
+            _far_factors(s_, f, nu, ffy, ffz, ffw, ng, ff)
+            for k in range(K):
+                _far_amplitudes(ff, b, k, far, s_, f)
+
+
+def factor_own(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, ff_y, ff_z, ff_w, ng, nb, keep, state, lo):
+    """Pass 1 on the sections lo:lo + b of a chunk: factorise the own-hull systems, solve S0 (see the module docstring).
+
+    Parameters
+    ----------
+    tp, td : ndarray, complex, shape (b, nb * N, F), (b, N * N, F)
+        Own set's wave parts (:func:`~.numba_wave.accumulate_pf`).
+    rank_phi : ndarray, shape (b, nb * N); rank_dn, fnz_img : (b, N * N)
+        Own set's closed-form parts.
+    nu : ndarray, shape (b, F)
+    rhs : ndarray, complex, shape (b, N, K)
+        Normal velocities of the modes (zero on lid rows).
+    ff_y, ff_z, ff_w : ndarray, shape (b, N * ng)
+        Own set's far-field Gauss points and weights.
+    keep : ndarray of int, shape (F,)
+        Index into ``state["a_keep"]`` of the columns whose matrix is kept for S2, -1 elsewhere.
+    state : dict
+        Chunk arrays (section axis over the whole chunk): ``lu`` (S, F, N, N), ``piv`` (S, F, N),
+        ``pmat`` (S, F, nb, N), ``a_keep`` (S, F2, N, N), ``anorm`` (S, F) and the S0 results
+        ``sources`` (S, F, K, N), ``potential`` (S, F, K, nb), ``far`` (S, F, K, 2), ``est``, ``failed`` (S, F).
+    lo : int
+        First section of the block in the chunk arrays.
+    """
+    b = nu.shape[0]
+    sl = slice(lo, lo + b)
+    c = np.ascontiguousarray
+    _factor_all(tp, td, c(rank_phi), c(rank_dn), c(fnz_img), c(nu, dtype=float), c(rhs, dtype=complex), c(ff_y),
+                c(ff_z), c(ff_w), int(ng), int(nb), c(keep, dtype=np.intp), state["lu"][sl], state["piv"][sl],
+                state["pmat"][sl], state["a_keep"][sl], state["anorm"][sl], state["sources"][sl],
+                state["potential"][sl], state["far"][sl], state["est"][sl], state["failed"][sl])
+
+
+@numba.njit(cache=True, parallel=True, fastmath=_FAST_FINITE)
+def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave, eps, ffy0, ffy1, ffz, ffw, ng, nb, keep,
+              lu, piv, pmat, a_keep, anorm, failed0, src0, pot0, far0, est0, src3, pot3, far3, est3, fail3, src2, pot2,
+              far2, est2, fail2):
+    S, F = nu.shape
+    N = rhs.shape[1]
+    K = rhs.shape[2]
+    for s_ in numba.prange(S):
+        b = np.empty((N, K), np.complex128)
+        dab = np.empty((N, N), np.complex128)
+        ff0 = np.empty(N, np.complex128)
+        ff1 = np.empty(N, np.complex128)
+        tdt = np.empty((F, N * N), np.complex128)  # frequency-major copies of the twin's wave parts
+        tpt = np.empty((F, nb * N), np.complex128)
+        for p in range(N * N):
+            for f in range(F):
+                tdt[f, p] = td[s_, p, f]
+        for p in range(nb * N):
+            for f in range(F):
+                tpt[f, p] = tp[s_, p, f] + rank_phi[s_, p]
+        for f in range(F):
+            if not wave[s_, f]:  # no twin wave here: S3 is S0
+                src3[s_, f] = src0[s_, f]
+                pot3[s_, f] = pot0[s_, f]
+                far3[s_, f] = far0[s_, f]
+                est3[s_, f] = est0[s_, f]
+                fail3[s_, f] = failed0[s_, f]
+                if keep[f] < 0:
+                    continue
+            tn = 2.0 * nu[s_, f]
+            row = tdt[f]
+            for i in range(N):
+                for j in range(N):
+                    p = i * N + j
+                    dab[i, j] = row[p] + (rank_dn[s_, p] + tn * fnz_img[s_, p])
+            _far_factors(s_, f, nu, ffy0, ffz, ffw, ng, ff0)
+            if wave[s_, f]:  # c: the wave of sigma_B towards A is the origin's (target)
+                for k in range(K):
+                    have = 0j
+                    size = 0.0
+                    for j in range(N):
+                        have += sigma_b[s_, f, k, j] * ff0[j]
+                        size += _mod(sigma_b[s_, f, k, j]) * _mod(ff0[j])
+                    if _mod(have) > 1e-6 * size:
+                        c = target[s_, f, k] / have
+                        for j in range(N):
+                            sigma_b[s_, f, k, j] *= c
+            if not wave[s_, f]:
+                pass
+            elif not failed0[s_, f]:
+                for i in range(N):  # r - G_AB sigma_B
+                    for k in range(K):
+                        acc = rhs[s_, i, k]
+                        for j in range(N):
+                            acc -= dab[i, j] * sigma_b[s_, f, k, j]
+                        b[i, k] = acc
+                bn = _norm1(b, N, K)
+                lu_solve(lu[s_, f], piv[s_, f], b)
+                est3[s_, f] = anorm[s_, f] * _norm1(b, N, K) / (bn if bn > 0 else 1.0)
+                for k in range(K):
+                    for j in range(N):
+                        src3[s_, f, k, j] = b[j, k]
+                    for i in range(nb):  # own set times sigma_A plus the twin block times sigma_B
+                        acc = 0j
+                        for j in range(N):
+                            p = i * N + j
+                            acc += pmat[s_, f, i, j] * b[j, k] + tpt[f, p] * sigma_b[s_, f, k, j]
+                        pot3[s_, f, k, i] = acc
+                    _far_amplitudes(ff0, b, k, far3, s_, f)
+            else:
+                fail3[s_, f] = True
+            f2 = keep[f]
+            if f2 < 0:
+                continue
+            _far_factors(s_, f, nu, ffy1, ffz, ffw, ng, ff1)
+            for k in range(K):  # S2: G_AA + eps G_AB, one system per mode (eps of the mode)
+                e = eps[k]
+                a2 = a_keep[s_, f2] + e * dab
+                an = _norm1(a2, N, N)
+                r = np.empty((N, 1), np.complex128)
+                for i in range(N):
+                    r[i, 0] = rhs[s_, i, k]
+                bn = _norm1(r, N, 1)
+                p2 = np.empty(N, np.intp)
+                if not lu_factor(a2, p2):
+                    fail2[s_, f2] = True
+                    continue
+                lu_solve(a2, p2, r)
+                est2[s_, f2] = max(est2[s_, f2], an * _norm1(r, N, 1) / (bn if bn > 0 else 1.0))
+                for j in range(N):
+                    src2[s_, f2, k, j] = r[j, 0]
+                for i in range(nb):
+                    acc = 0j
+                    for j in range(N):
+                        p = i * N + j
+                        acc += (pmat[s_, f, i, j] + e * tpt[f, p]) * r[j, 0]
+                    pot2[s_, f2, k, i] = acc
+                am = 0j
+                ap = 0j
+                for j in range(N):
+                    fm = ff0[j] + e * ff1[j]
+                    # the mirror set's far factor towards -inf and +inf: (es + i ec) and (-es + i ec) per set
+                    fp = complex(-ff0[j].real, ff0[j].imag) + e * complex(-ff1[j].real, ff1[j].imag)
+                    am += fm * r[j, 0]
+                    ap += fp * r[j, 0]
+                far2[s_, f2, k, 0] = am
+                far2[s_, f2, k, 1] = ap
+
+
+def solve_twin_wave(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave, eps, ff_y0, ff_y1, ff_z, ff_w, ng, nb,
+                    keep, state, out3, out2, lo):
+    """Pass 2 on the sections lo:lo + b of a chunk: S3 by back-substitution, S2 at the kept columns.
+
+    Parameters
+    ----------
+    tp, td : ndarray, complex, shape (b, nb * N, F), (b, N * N, F)
+        The mirror (twin) set's wave parts.
+    rank_phi, rank_dn, fnz_img
+        The mirror set's closed-form parts (as :func:`factor_own`).
+    sigma_b : ndarray, complex, shape (b, F, K, N)
+        The twin's strengths eps sigma_S0 of the origin section on the mirror set's panels (scaled here, in
+        place, by the factor that gives their wave towards A the value ``target``).
+    target : ndarray, complex, shape (b, F, K)
+        That wave but for the factor e^{-i nu S} (:func:`hullblend.hydrodynamics.backend_numpy.wave_factor`).
+    wave : ndarray of bool, shape (b, F)
+        A twin wave arrives (elsewhere S3 is S0's result, copied).
+    eps : ndarray, shape (K,)
+        Twin symmetry of each mode.
+    ff_y0, ff_y1 : ndarray, shape (b, N * ng)
+        Far-field Gauss points of the own and the mirror set.
+    keep, state
+        As :func:`factor_own` (its pass-1 arrays).
+    out3, out2 : dict
+        ``sources``, ``potential``, ``far``, ``est``, ``failed`` of S3 (chunk shape) and of S2 at the kept columns.
+    """
+    b = nu.shape[0]
+    sl = slice(lo, lo + b)
+    c = np.ascontiguousarray
+    _twin_all(tp, td, c(rank_phi), c(rank_dn), c(fnz_img), c(nu, dtype=float), c(rhs, dtype=complex),
+              c(sigma_b, dtype=complex), c(target, dtype=complex), c(wave, dtype=np.bool_), c(eps, dtype=float),
+              c(ff_y0), c(ff_y1), c(ff_z), c(ff_w), int(ng), int(nb),
+              c(keep, dtype=np.intp), state["lu"][sl], state["piv"][sl], state["pmat"][sl], state["a_keep"][sl],
+              state["anorm"][sl], state["failed"][sl], state["sources"][sl], state["potential"][sl], state["far"][sl],
+              state["est"][sl],
+              *(out3[k][sl] for k in ("sources", "potential", "far", "est", "failed")),
+              *(out2[k][sl] for k in ("sources", "potential", "far", "est", "failed")))
