@@ -222,7 +222,6 @@ class NumbaBackend:
                                      lay.ff_w[lo:hi], lay.ng, nbs, keep, state, lo)
         state["rhs"] = b_all
         state["keep"] = np.asarray(keep, np.intp)
-        state["n_keep"] = n_keep
         return Solution(state["sources"], state["potential"], state["far"], self._bad(state)), state
 
     @staticmethod
@@ -258,7 +257,7 @@ class NumbaBackend:
         """
         S, N = lay.length.shape
         nbs, F, K = lay.nb, nu.shape[1], sigma_b.shape[2]
-        n_keep = state["n_keep"]
+        n_keep = int(np.max(state["keep"], initial=-1)) + 1
 
         def arrays(cols):
             return {"sources": np.zeros((S, cols, K, N), complex), "potential": np.zeros((S, cols, K, nbs), complex),
@@ -275,8 +274,7 @@ class NumbaBackend:
             numba_one_way.solve_twin_wave(
                 work.out[0][: hi - lo], work.out[1][: hi - lo], rank_phi[lo:hi], rank_dn[lo:hi], fnz_img[lo:hi],
                 nu[lo:hi], state["rhs"][lo:hi], sigma_b[lo:hi], target[lo:hi], wave[lo:hi], eps, lay.ff_y[0][lo:hi],
-                lay.ff_y[1][lo:hi],
-                lay.ff_z[lo:hi], lay.ff_w[lo:hi], lay.ng, nbs, state["keep"], state, out3, out2, lo)
+                lay.ff_y[1][lo:hi], lay.ff_z[lo:hi], lay.ff_w[lo:hi], lay.ng, nbs, state["keep"], state, out3, out2, lo)
         sol3 = Solution(out3["sources"], out3["potential"], out3["far"], self._bad(out3))
         if not n_keep:
             return sol3, None

@@ -171,14 +171,14 @@ class NumpyBackend:
         factors = far_field(lay, 0, nu)
         far = np.stack([np.einsum("sfj,sfjm->sfm", fac, sigma) for fac in factors], axis=-1)
         sol = Solution(sigma.transpose(0, 1, 3, 2), np.einsum("sfij,sfjm->sfmi", phi0, sigma), far, bad)
-        return sol, {"phi0": phi0, "dn0": dn0, "b": b, "keep": np.asarray(keep, np.intp), "bad": bad, "sol0": sol}
+        return sol, {"phi0": phi0, "dn0": dn0, "b": b, "keep": np.asarray(keep, np.intp), "bad": bad, "sol0": sol,
+                     "factors": factors}
 
     def twin_wave(self, lay: Layout, nu: np.ndarray, state: dict, sigma_b: np.ndarray, target: np.ndarray,
                   wave: np.ndarray, eps: np.ndarray) -> tuple[Solution, Solution | None]:
         """S3 (r - G_AB c sigma_B, dense solve) and S2 at the kept columns; see the numba backend's."""
         phi1, dn1 = self.influences(lay, nu, (0.0, 1.0))
-        phi0, dn0, b = state["phi0"], state["dn0"], state["b"]
-        f0 = far_field(lay, 0, nu)
+        phi0, dn0, b, f0 = state["phi0"], state["dn0"], state["b"], state["factors"]
         sigma_b = sigma_b * wave_factor(sigma_b, f0[0], target)[..., None]
         sb = np.swapaxes(sigma_b, -1, -2)  # (S, F, N, K)
         sigma3, bad3 = solve_systems(dn0, b - dn1 @ sb)

@@ -346,6 +346,23 @@ def _energy_mismatch(damping: np.ndarray, far: np.ndarray, om: np.ndarray, rho: 
     return mismatch.any(axis=2)
 
 
+def _coefficients(potential: np.ndarray, far: np.ndarray, flagged: np.ndarray, c: _Contours, plan: _Plan,
+                  modes: tuple[str, ...], om: np.ndarray, rho: float, coupled: bool,
+                  energy_twin: bool | None) -> SectionCoefficients:
+    """Forces, the energy check (twin or single; None: none, S3) and the non-finite guard of solved potentials.
+
+    Sections whose coefficients are not finite are flagged and zeroed (``potential``, ``far`` in place).
+    """
+    added_mass, damping, panels = _forces(potential, c, plan, modes, om, rho, coupled=coupled)
+    flagged = flagged | (False if energy_twin is None else _energy_mismatch(damping, far, om, rho, energy_twin))
+    bad = ~(np.isfinite(added_mass).all(axis=(2, 3)) & np.isfinite(damping).all(axis=(2, 3)))
+    flagged = flagged | bad
+    for arr in (added_mass, damping, potential, far):
+        arr[bad] = 0.0
+    return SectionCoefficients(omega=np.array(om), modes=modes, added_mass=added_mass, damping=damping,
+                               potential=potential, far_field=far, flagged=flagged, **panels)
+
+
 def _one_way_group(c: _Contours, g: np.ndarray, nu: np.ndarray, use_lid: bool, modes: tuple[str, ...], sep: float,
                    be: Backend, n_lid: int | None, quad: dict) -> dict:
     """The layout of the sections ``g`` with the twin's mirror set (own set from the port half where it can),
@@ -419,7 +436,7 @@ def _one_way(c: _Contours, om: np.ndarray, nu: np.ndarray, need: np.ndarray, mod
               for g, lid_ in ((need, True), (~need, False)) if np.any(g)]
     index, weight = origin_pairs(source_index)
     K = len(modes)
-    res = {name: [{"sources": None, "potential": np.zeros((int(d["g"].sum()), nf, K, d["lay"].nb), complex),
+    res = {name: [{"potential": np.zeros((int(d["g"].sum()), nf, K, d["lay"].nb), complex),
                    "far": np.zeros((int(d["g"].sum()), nf, K, 2), complex),
                    "flagged": np.zeros((int(d["g"].sum()), nf), bool)} for d in solved]
            for name, nf in (("s0", F), ("s3", F), ("s2", cols2.size))}
@@ -452,21 +469,10 @@ def _one_way(c: _Contours, om: np.ndarray, nu: np.ndarray, need: np.ndarray, mod
         parts = []
         cols = cols2 if name == "s2" else np.arange(F)
         for d, r in zip(solved, res[name]):
-            g = d["g"]
             plan = _Plan(False, False, (), d["nl"], sep / 2)
-            added_mass, damping, panels = _forces(r["potential"], d["cg"], plan, modes, om[g][:, cols], rho,
-                                                  coupled=name != "s2")
-            flagged = r["flagged"].copy()
-            if name != "s3":
-                flagged |= _energy_mismatch(damping, r["far"], om[g][:, cols], rho, name == "s2")
-            bad = ~(np.isfinite(added_mass).all(axis=(2, 3)) & np.isfinite(damping).all(axis=(2, 3)))
-            flagged |= bad
-            pot, far = r["potential"], r["far"]
-            for arr in (added_mass, damping, pot, far):
-                arr[bad] = 0.0
-            parts.append((g, SectionCoefficients(omega=om[g][:, cols], modes=modes, added_mass=added_mass,
-                                                 damping=damping, potential=pot, far_field=far, flagged=flagged,
-                                                 **panels)))
+            parts.append((d["g"], _coefficients(r["potential"], r["far"], r["flagged"], d["cg"], plan, modes,
+                                                om[d["g"]][:, cols], rho, coupled=name != "s2",
+                                                energy_twin=None if name == "s3" else name == "s2")))
         out.append(_merge(parts, S))
     return tuple(out)
 
@@ -616,11 +622,5 @@ def section_coefficients(
     plan = _plan(c, modes, sep, use_twin, bool(np.all(need)), n_lid, symmetry, be)
     lay = _layout(c, plan, sep if use_twin else None, nu, be, n_gauss, far_gauss, near)
     potential, far, flagged = _solve(lay, plan, nu, modes, be, max_chunk)
-    added_mass, damping, panels = _forces(potential, c, plan, modes, om, rho, coupled=len(lay.entries) == 1)
-    flagged |= _energy_mismatch(damping, far, om, rho, use_twin)
-    bad = ~(np.isfinite(added_mass).all(axis=(2, 3)) & np.isfinite(damping).all(axis=(2, 3)))
-    flagged |= bad
-    for arr in (added_mass, damping, potential, far):
-        arr[bad] = 0.0
-    return SectionCoefficients(omega=np.array(om), modes=modes, added_mass=added_mass, damping=damping,
-                               potential=potential, far_field=far, flagged=flagged, **panels)
+    return _coefficients(potential, far, flagged, c, plan, modes, om, rho, coupled=len(lay.entries) == 1,
+                         energy_twin=use_twin)

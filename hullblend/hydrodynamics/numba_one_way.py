@@ -29,7 +29,7 @@ import math
 import numba
 import numpy as np
 
-from .numba_wave import sincos
+from .numba_solve import far_amplitudes, far_factors
 
 __all__ = ["factor_own", "solve_twin_wave"]
 
@@ -101,35 +101,6 @@ def lu_solve(a: np.ndarray, piv: np.ndarray, b: np.ndarray) -> None:
 
 
 @numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
-def _far_factors(s_, f, nu, ffy, ffz, ffw, ng, ff):
-    """Far-field factors 2 pi i int e^{nu zeta - i nu eta} ds (y -> -inf) of every source panel into ``ff``."""
-    N = ff.shape[0]
-    v = nu[s_, f]
-    for j in range(N):
-        ec = 0.0
-        es = 0.0
-        for g in range(ng):
-            q = j * ng + g
-            e = 2.0 * math.pi * math.exp(v * ffz[s_, q]) * ffw[s_, q]
-            sa, ca = sincos(v * ffy[s_, q])
-            ec += e * ca
-            es += e * sa
-        ff[j] = complex(es, ec)  # y -> -inf: es + i ec; y -> +inf: -es + i ec
-
-
-@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
-def _far_amplitudes(ff, x, k, far, s_, f):
-    """far[s_, f, k] = (A-, A+) of the strengths x[:, k] from the factors ff towards -y (A+ uses -Re + i Im)."""
-    am = 0j
-    ap = 0j
-    for j in range(ff.shape[0]):
-        am += ff[j] * x[j, k]
-        ap += complex(-ff[j].real, ff[j].imag) * x[j, k]
-    far[s_, f, k, 0] = am
-    far[s_, f, k, 1] = ap
-
-
-@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
 def _norm1(x, n, K):
     """Largest column 1-norm of x[:n, :K]."""
     out = 0.0
@@ -186,9 +157,9 @@ def _factor_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, ffy, ffz, ffw, ng, 
                     for j in range(N):
                         acc += pmat[s_, f, i, j] * b[j, k]
                     potential[s_, f, k, i] = acc
-            _far_factors(s_, f, nu, ffy, ffz, ffw, ng, ff)
+            far_factors(s_, f, nu, ffy, ffy, 0.0, ffz, ffw, ng, ff)
             for k in range(K):
-                _far_amplitudes(ff, b, k, far, s_, f)
+                far[s_, f, k, 0], far[s_, f, k, 1] = far_amplitudes(ff, b, k)
 
 
 def factor_own(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, ff_y, ff_z, ff_w, ng, nb, keep, state, lo):
@@ -258,9 +229,11 @@ def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave
                 for j in range(N):
                     p = i * N + j
                     dab[i, j] = row[p] + (rank_dn[s_, p] + tn * fnz_img[s_, p])
-            _far_factors(s_, f, nu, ffy0, ffz, ffw, ng, ff0)
-            if wave[s_, f]:  # c: the wave of sigma_B towards A is the origin's (target)
-                for k in range(K):
+            far_factors(s_, f, nu, ffy0, ffy0, 0.0, ffz, ffw, ng, ff0)
+            if wave[s_, f] and failed0[s_, f]:
+                fail3[s_, f] = True
+            elif wave[s_, f]:
+                for k in range(K):  # c: the wave of sigma_B towards A is the origin's (target)
                     have = 0j
                     size = 0.0
                     for j in range(N):
@@ -270,9 +243,6 @@ def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave
                         c = target[s_, f, k] / have
                         for j in range(N):
                             sigma_b[s_, f, k, j] *= c
-            if not wave[s_, f]:
-                pass
-            elif not failed0[s_, f]:
                 for i in range(N):  # r - G_AB sigma_B
                     for k in range(K):
                         acc = rhs[s_, i, k]
@@ -291,13 +261,10 @@ def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave
                             p = i * N + j
                             acc += pmat[s_, f, i, j] * b[j, k] + tpt[f, p] * sigma_b[s_, f, k, j]
                         pot3[s_, f, k, i] = acc
-                    _far_amplitudes(ff0, b, k, far3, s_, f)
-            else:
-                fail3[s_, f] = True
+                    far3[s_, f, k, 0], far3[s_, f, k, 1] = far_amplitudes(ff0, b, k)
             f2 = keep[f]
             if f2 < 0:
                 continue
-            _far_factors(s_, f, nu, ffy1, ffz, ffw, ng, ff1)
             for k in range(K):  # S2: G_AA + eps G_AB, one system per mode (eps of the mode)
                 e = eps[k]
                 a2 = a_keep[s_, f2] + e * dab
@@ -320,16 +287,8 @@ def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave
                         p = i * N + j
                         acc += (pmat[s_, f, i, j] + e * tpt[f, p]) * r[j, 0]
                     pot2[s_, f2, k, i] = acc
-                am = 0j
-                ap = 0j
-                for j in range(N):
-                    fm = ff0[j] + e * ff1[j]
-                    # the mirror set's far factor towards -inf and +inf: (es + i ec) and (-es + i ec) per set
-                    fp = complex(-ff0[j].real, ff0[j].imag) + e * complex(-ff1[j].real, ff1[j].imag)
-                    am += fm * r[j, 0]
-                    ap += fp * r[j, 0]
-                far2[s_, f2, k, 0] = am
-                far2[s_, f2, k, 1] = ap
+                far_factors(s_, f, nu, ffy0, ffy1, e, ffz, ffw, ng, ff1)  # own + eps mirror set
+                far2[s_, f2, k, 0], far2[s_, f2, k, 1] = far_amplitudes(ff1, r, 0)
 
 
 def solve_twin_wave(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave, eps, ff_y0, ff_y1, ff_z, ff_w, ng, nb,

@@ -20,7 +20,7 @@ import numpy as np
 from ..conventions import TOL
 from .numba_wave import sincos
 
-__all__ = ["solve"]
+__all__ = ["far_amplitudes", "far_factors", "solve"]
 
 _FAST_FINITE = {"nsz", "arcp", "contract", "reassoc"}  # fastmath without nnan/ninf: isfinite must keep working
 
@@ -29,6 +29,42 @@ _FAST_FINITE = {"nsz", "arcp", "contract", "reassoc"}  # fastmath without nnan/n
 def _mod(c: complex) -> float:
     """|c| = sqrt(re^2 + im^2) (no overflow guard needed at the sizes here)."""
     return math.sqrt(c.real * c.real + c.imag * c.imag)
+
+
+@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
+def far_factors(s_, f, nu, ffy0, ffy1, eps, ffz, ffw, ng, ff):
+    """Far-field factors 2 pi i int e^{nu zeta - i nu eta} ds (towards y -> -inf) of every source panel into ``ff``:
+    the own set at the Gauss points ``ffy0`` plus ``eps`` times the mirror set at ``ffy1`` (Newman 1977 6.17).
+
+    ``ff[j] = es + i ec`` with ec, es the sums of 2 pi e^{nu zeta} w (cos, sin) nu eta; towards +inf the
+    factor is -es + i ec (:func:`far_amplitudes`).
+    """
+    v = nu[s_, f]
+    for j in range(ff.shape[0]):
+        ec = 0.0
+        es = 0.0
+        for g in range(ng):
+            q = j * ng + g
+            e = 2.0 * math.pi * math.exp(v * ffz[s_, q]) * ffw[s_, q]
+            sa, ca = sincos(v * ffy0[s_, q])
+            ec += e * ca
+            es += e * sa
+            if eps != 0.0:
+                sa, ca = sincos(v * ffy1[s_, q])
+                ec += eps * e * ca
+                es += eps * e * sa
+        ff[j] = complex(es, ec)
+
+
+@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
+def far_amplitudes(ff, x, k):
+    """(A-, A+) of the strengths x[:, k] from the factors of :func:`far_factors` (A+ uses -Re + i Im)."""
+    am = 0j
+    ap = 0j
+    for j in range(ff.shape[0]):
+        am += ff[j] * x[j, k]
+        ap += complex(-ff[j].real, ff[j].imag) * x[j, k]
+    return am, ap
 
 
 @numba.njit(cache=True, fastmath=_FAST_FINITE)
@@ -85,29 +121,9 @@ def _solve_one(s_, f, tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, ffy0, ffy1, f
                 p = i * N + j
                 acc += (tp[s_, p, f] + rank_phi[s_, p]) * x[j, k]
             potential[s_, f, k, i] = acc
-    v = nu[s_, f]
-    for j in range(N):  # far-field factors 2 pi i int e^{nu zeta -+ i nu eta} ds, own set + eps mirror set
-        ec = 0.0
-        es = 0.0
-        for g in range(ng):
-            q = j * ng + g
-            e = 2.0 * math.pi * math.exp(v * ffz[s_, q]) * ffw[s_, q]
-            sa, ca = sincos(v * ffy0[s_, q])
-            ec += e * ca
-            es += e * sa
-            if eps != 0.0:
-                sa, ca = sincos(v * ffy1[s_, q])
-                ec += eps * e * ca
-                es += eps * e * sa
-        ff[j] = complex(es, ec)  # y -> -inf: es + i ec; y -> +inf: -es + i ec
+    far_factors(s_, f, nu, ffy0, ffy1, eps, ffz, ffw, ng, ff)
     for k in range(K):
-        am = 0j
-        ap = 0j
-        for j in range(N):
-            am += ff[j] * x[j, k]
-            ap += complex(-ff[j].real, ff[j].imag) * x[j, k]
-        far[s_, f, k, 0] = am
-        far[s_, f, k, 1] = ap
+        far[s_, f, k, 0], far[s_, f, k, 1] = far_amplitudes(ff, x, k)
 
 
 @numba.njit(cache=True, parallel=True, fastmath=_FAST_FINITE)
