@@ -1,7 +1,8 @@
-"""Timing helper shared by the benchmark scripts (run as ``python benchmarks/<name>.py``)."""
+"""Timing and command-line helpers shared by the benchmark scripts (run as ``python benchmarks/<name>.py``)."""
 
 from __future__ import annotations
 
+import argparse
 import math
 import time
 from collections.abc import Callable
@@ -17,3 +18,13 @@ def timed(fn: Callable[[], Any], repeat: int) -> tuple[Any, float, float]:
         best_wall = min(best_wall, time.perf_counter() - w0)
         best_cpu = min(best_cpu, time.process_time() - c0)
     return out, best_wall, best_cpu
+
+
+def strip_arguments(description: str) -> argparse.ArgumentParser:
+    """A parser with the strip-theory benchmarks' common sizes: --sections, --segments, --freqs and --repeat."""
+    ap = argparse.ArgumentParser(description=description)
+    ap.add_argument("--sections", type=int, default=20)
+    ap.add_argument("--segments", type=int, default=20)
+    ap.add_argument("--freqs", type=int, default=36)
+    ap.add_argument("--repeat", type=int, default=3)
+    return ap

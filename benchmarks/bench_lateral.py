@@ -18,12 +18,11 @@ On the ``series64`` parent as a catamaran at S/L 0.2 (and as a monohull), Fn 0.5
 
 from __future__ import annotations
 
-import argparse
 import functools
 import os
 
 import numpy as np
-from _timing import timed
+from _timing import strip_arguments, timed
 
 from hullblend.parents import load_parent
 from hullblend.seakeeping import seakeeping, seakeeping_headings
@@ -33,11 +32,7 @@ MODES = ("heave", "pitch", "sway", "roll", "yaw")
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--sections", type=int, default=20)
-    ap.add_argument("--segments", type=int, default=20)
-    ap.add_argument("--freqs", type=int, default=36)
-    ap.add_argument("--repeat", type=int, default=3)
+    ap = strip_arguments(__doc__.splitlines()[0])
     ap.add_argument("--fn", type=float, default=0.5)
     args = ap.parse_args()
     hull = load_parent("series64")

@@ -16,13 +16,12 @@ the time per frequency of each and their ratio. Wall and CPU times are printed: 
 
 from __future__ import annotations
 
-import argparse
 import math
 import os
 import time
 
 import numpy as np
-from _timing import timed
+from _timing import strip_arguments, timed
 
 from hullblend.conventions import GRAVITY, RHO_SEA_WATER
 from hullblend.geometry import hull_from_half
@@ -80,11 +79,7 @@ def capytaine_time(hull, separation, omegas):
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--sections", type=int, default=20)
-    ap.add_argument("--segments", type=int, default=20)
-    ap.add_argument("--freqs", type=int, default=36)
-    ap.add_argument("--repeat", type=int, default=3)
+    ap = strip_arguments(__doc__.splitlines()[0])
     ap.add_argument("--capytaine-freqs", type=int, default=3)
     ap.add_argument("--no-capytaine", action="store_true")
     a = ap.parse_args()

@@ -11,13 +11,12 @@ wall time because the machine may be shared.
 
 from __future__ import annotations
 
-import argparse
 import importlib.util
 import inspect
 import time
 
 import numpy as np
-from _timing import timed
+from _timing import strip_arguments, timed
 
 from hullblend.geometry import hull_from_half
 from hullblend.hydrodynamics import section_coefficients, section_hydrodynamics
@@ -40,11 +39,7 @@ def wigley(length=2.5, beam=0.351, draft=0.139, ns=41, m=21):
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--sections", type=int, default=20)
-    ap.add_argument("--segments", type=int, default=20)
-    ap.add_argument("--freqs", type=int, default=36)
-    ap.add_argument("--repeat", type=int, default=3)
+    ap = strip_arguments(__doc__.splitlines()[0])
     ap.add_argument("--backends", default="numba,numpy,numpy-exact")
     ap.add_argument("--parent", default=None, help="benchmark a library parent instead of the Wigley")
     ap.add_argument("--s-over-l", type=float, default=0.3)
