@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from . import pyplot, save
+from .seakeeping import flagged_curve, response_list
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..seakeeping import MotionResponse
@@ -44,7 +45,7 @@ def lateral_figure(responses: MotionResponse | Sequence[MotionResponse], labels:
     matplotlib.figure.Figure
     """
     plt = pyplot()
-    resp = [responses] if not isinstance(responses, Sequence) else list(responses)
+    resp = response_list(responses)
     if labels is None:
         labels = [f"{r.heading_deg:g} deg, Fn {r.fn:.2f}" + (f", S/L {r.s_over_l:.2f}" if r.s_over_l else "")
                   for r in resp]
@@ -52,13 +53,10 @@ def lateral_figure(responses: MotionResponse | Sequence[MotionResponse], labels:
     for ax, (key, title) in zip(axes, _PANELS):
         flagged_shown = False
         for r, lab in zip(resp, labels):
-            x, y = np.asarray(r.freq_nd), np.asarray(getattr(r, key))
-            (line,) = ax.plot(x, y, label=lab)
             f = np.asarray(r.lateral_flagged, bool)
-            if np.any(f):
-                ax.plot(x[f], y[f], "o", mfc="none", color=line.get_color(),
-                        label=None if flagged_shown else "flagged frequency")
-                flagged_shown = True
+            flagged_curve(ax, np.asarray(r.freq_nd), np.asarray(getattr(r, key)), f, lab,
+                          None if flagged_shown else "flagged frequency")
+            flagged_shown = flagged_shown or bool(np.any(f))
         ax.set_title(title)
         ax.set_xlabel(r"$\omega_0\sqrt{L/g}$")
         ax.grid(True, alpha=0.3)

@@ -48,7 +48,7 @@ def response_figure(responses: MotionResponse | Sequence[MotionResponse], labels
     matplotlib.figure.Figure
     """
     plt = pyplot()
-    resp = [responses] if not isinstance(responses, Sequence) else list(responses)
+    resp = response_list(responses)
     if labels is None:
         labels = [
             f"Fn {r.fn:.2f}" + (f", S/L {r.s_over_l:.2f} ({r.interaction})" if r.s_over_l else ", monohull")
@@ -59,10 +59,7 @@ def response_figure(responses: MotionResponse | Sequence[MotionResponse], labels
         for r, lab in zip(resp, labels):
             x = np.asarray(r.freq_nd)
             y = np.asarray(getattr(r, key))
-            (line,) = ax.plot(x, y, "-", label=lab)
-            f = np.asarray(r.flagged)
-            if f.any():
-                ax.plot(x[f], y[f], "o", mfc="none", color=line.get_color())
+            line = flagged_curve(ax, x, y, np.asarray(r.flagged, bool), lab)
             _scheme_marks(ax, r, x, y, line.get_color(), label=ax is axes[0, 0])
         ax.set_title(title, fontsize=10)
         ax.grid(True, alpha=0.3)
@@ -73,6 +70,20 @@ def response_figure(responses: MotionResponse | Sequence[MotionResponse], labels
     fig.suptitle(f"strip theory, heading {head.heading_deg:g} deg", fontsize=11)
     fig.tight_layout()
     return fig
+
+
+def response_list(responses: MotionResponse | Sequence[MotionResponse]) -> list[MotionResponse]:
+    """One response or a sequence of them, as a list."""
+    return [responses] if not isinstance(responses, Sequence) else list(responses)
+
+
+def flagged_curve(ax: Any, x: np.ndarray, y: np.ndarray, flagged: np.ndarray, label: str,
+                  flag_label: str | None = None) -> Any:
+    """The curve y(x) and open rings, in its colour, at its flagged frequencies; returns the curve's line."""
+    (line,) = ax.plot(x, y, "-", label=label)
+    if np.any(flagged):
+        ax.plot(x[flagged], y[flagged], "o", mfc="none", color=line.get_color(), label=flag_label)
+    return line
 
 
 def _marker_legend(ax: Any, resp: Sequence[MotionResponse]) -> None:
