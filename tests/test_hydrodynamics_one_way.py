@@ -207,3 +207,29 @@ def test_two_way_from_the_one_way_layout_is_2d(backend):
     assert np.abs(s2.added_mass - ref["added_mass"]).max() < 1e-5 * scale
     assert np.abs(s2.damping - ref["damping"]).max() < 1e-5 * scale
     assert np.abs(s2.potential - ref["potential"]).max() < 1e-5 * np.abs(ref["potential"]).max()
+
+
+@pytest.mark.skipif(len(BACKENDS) < 2, reason="the numba backend is not installed")
+@pytest.mark.parametrize("asymmetric", [False, True])
+def test_numba_one_way_is_the_dense_solve(asymmetric):
+    """The compiled passes against the numpy backend's dense solves (S0, S3 and S2 columns; sway, heave, roll;
+    origins fractional and NaN): a symmetric section's own system goes in its symmetric and antisymmetric
+    halves, an asymmetric one (an effective hull's section) whole. Both backends use the same K(q) table and
+    quadrature, so only the solves' round-off differs (measured 8e-15): tolerance 1e-9 of the largest value."""
+    y, z = semicircle(1.0, 8)
+    if asymmetric:
+        y = np.where(y > 0, 1.25 * y, y)  # the port side wider
+        assert np.abs(y + y[::-1]).max() > 0.1
+    ys, zs = np.stack([y, 0.9 * y, 0.7 * y]), np.stack([z, 0.8 * z, 0.6 * z])
+    om = np.linspace(0.6, 3.5, 6)
+    si = np.array([[0.0, 0.5, 1.0, np.nan, 2.0, 0.0]] * 3)
+    si[2, :3] = [1.5, 2.0, 0.25]
+    kw = dict(separation=3.0, modes=("sway", "heave", "roll"), source_index=si, two_way=np.array([1, 4]))
+    ref = one_way_coefficients(ys, zs, om, backend="numpy", **kw)
+    out = one_way_coefficients(ys, zs, om, backend="numba", **kw)
+    assert len(ref) == len(out) == 3
+    for a, b in zip(ref, out):
+        for key in ("added_mass", "damping", "potential"):
+            scale = np.abs(a[key]).max()
+            assert np.abs(a[key] - b[key]).max() < 1e-9 * scale, key
+        assert np.array_equal(a.flagged, b.flagged)

@@ -18,6 +18,7 @@ own-hull part is computed on the port half and expanded
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Sequence
 
 import numpy as np
@@ -26,7 +27,7 @@ from ..conventions import TOL
 from . import numba_layout, numba_one_way, numba_solve, numba_wave
 from .backends import Problem, Solution, solve_systems
 from .kernel import k_table
-from .layout import Layout, MirroredHalf, far_field
+from .layout import Layout, MirroredHalf, far_field, half_panels
 
 __all__ = ["SECTION_BLOCK", "NumbaBackend"]
 
@@ -34,26 +35,73 @@ __all__ = ["SECTION_BLOCK", "NumbaBackend"]
 SECTION_BLOCK = 1
 
 
+class _Arena(threading.local):
+    """Per-thread complex work buffers, reused from one call to the next.
+
+    A fresh large array costs its page faults again at every evaluation (measured: about
+    10 ms of a 110 ms catamaran evaluation for the one-way state); a buffer given back
+    is handed out again instead. :meth:`take` carves one buffer into C-contiguous arrays
+    that nobody else holds until :meth:`give` returns it; at most :attr:`keep` buffers are
+    kept, the largest.
+    """
+
+    keep = 4
+
+    def __init__(self) -> None:
+        self.free: list[np.ndarray] = []
+
+    def take(self, shapes: Sequence[tuple[int, ...]]) -> tuple[np.ndarray, list[np.ndarray]]:
+        """A buffer and the arrays of ``shapes`` (complex, uninitialised) carved from it."""
+        sizes = [int(np.prod(sh)) for sh in shapes]
+        need = max(1, sum(sizes))
+        fit = [i for i, b in enumerate(self.free) if b.size >= need]
+        buf = self.free.pop(min(fit, key=lambda i: self.free[i].size)) if fit else np.empty(need, complex)
+        out, at = [], 0
+        for sh, n in zip(shapes, sizes):
+            out.append(buf[at:at + n].reshape(sh))
+            at += n
+        return buf, out
+
+    def give(self, buf: np.ndarray) -> None:
+        """Return a buffer of :meth:`take` (its arrays must no longer be used)."""
+        self.free.append(buf)
+        self.free.sort(key=lambda b: -b.size)
+        del self.free[self.keep:]
+
+
+_ARENA = _Arena()
+
+
 class _Work:
-    """Wave-part accumulators of one block: (own, twin) parts, the combined part, and the port half's (A, B)."""
+    """Wave-part accumulators of one block: (own, twin) parts, the combined part, and the port half's (A, B).
+
+    Carved from the thread's :class:`_Arena`; :meth:`release` gives the buffer back.
+    """
 
     def __init__(self, lay: Layout, n_work: int, F: int, separate: bool) -> None:
         nbs, N = lay.nb, lay.length.shape[1]
-
-        def pair(rows: int, cols: int) -> tuple[np.ndarray, np.ndarray]:
-            return np.empty((n_work, rows * cols, F), complex), np.empty((n_work, cols * cols, F), complex)
-
-        self.out = pair(nbs, N)
-        self.own = pair(nbs, N) if separate else None
-        self.twin = pair(nbs, N) if separate else None
         own = lay.entries[0]
+        half = own.half if isinstance(own, MirroredHalf) else None
+
+        def pair(rows: int, cols: int) -> list[tuple[int, ...]]:
+            return [(n_work, rows * cols, F), (n_work, cols * cols, F)]
+
+        shapes = pair(nbs, N) * (3 if separate else 1)
+        if half is not None:
+            shapes += pair(half.nb, half.nb + half.nl) * 2
+        self._buffer, arrays = _ARENA.take(shapes)
+        pairs = [tuple(arrays[i:i + 2]) for i in range(0, len(arrays), 2)]
+        self.out = pairs[0]
+        self.own, self.twin = (pairs[1], pairs[2]) if separate else (None, None)
         self.half = None
-        if isinstance(own, MirroredHalf):
-            h = own.half
-            n_half = h.nb + h.nl
-            self.half = [pair(h.nb, n_half) for _ in range(2)]
+        if half is not None:
+            self.half = pairs[-2:]
             self.flat_p = np.ascontiguousarray(own.flat[: nbs * N])
             self.same_p = np.ascontiguousarray(own.same[: nbs * N])
+
+    def release(self) -> None:
+        """Give the accumulators back to the arena (they must no longer be used)."""
+        _ARENA.give(self._buffer)
 
 
 class NumbaBackend:
@@ -75,14 +123,22 @@ class NumbaBackend:
         S, N = lay.length.shape
         return S * (lay.nb + N) * N * (2 if len(problems) > 1 and lay.entries[1:] else 1)
 
+    def one_way_work_per_frequency(self, lay: Layout, n_modes: int) -> int:
+        """Elements per frequency that :meth:`factor_own` keeps for :meth:`twin_wave` (LU factors, own potential
+        matrices, far-field factors, the S0 and S3 results of every section) plus the kernel's block work arrays."""
+        S, N = lay.length.shape
+        own = lay.entries[0]
+        n, nbh, nblk = ((own.half.length.shape[1], own.half.nb, 2) if isinstance(own, MirroredHalf)
+                        else (N, lay.nb, 1))
+        kept = nblk * n * (n + nbh) + N + 2 * n_modes * (N + lay.nb + 2)
+        return S * kept + 2 * min(S, SECTION_BLOCK * numba_wave.threads()) * (lay.nb + N) * N
+
     def _accumulate(self, lay: Layout, k: int, nu: np.ndarray, factor: float, out: tuple, lo: int, hi: int,
                     zero: bool = True) -> None:
         """Add ``factor`` times source set k's wave part of sections lo:hi into ``out`` (its (tp, td) pair)."""
         tp, td = (o[: hi - lo] for o in out)
-        if zero:
-            tp[...] = 0.0
-            td[...] = 0.0
-        numba_wave.accumulate_pf(lay.entries[k], nu, k_table(), factor, lay.nb, lay.length.shape[1], tp, td, (lo, hi))
+        numba_wave.accumulate_pf(lay.entries[k], nu, k_table(), factor, lay.nb, lay.length.shape[1], tp, td, (lo, hi),
+                                 zero=zero)
 
     def _own(self, lay: Layout, nu: np.ndarray, work: _Work, out: tuple, lo: int, hi: int) -> None:
         """The own set's wave part of sections lo:hi into ``out`` (from the port half if it is a MirroredHalf)."""
@@ -175,6 +231,7 @@ class NumbaBackend:
                 sources[rows[:, :, None], pb[:, :, None], prob.modes[None, None, :], :] = src
                 potential[rows[:, :, None], pb[:, :, None], prob.modes[None, None, :], :] = pot
                 far[rows[:, :, None], pb[:, :, None], prob.modes[None, None, :], :] = farv
+        work.release()
         return Solution(sources, potential, far, flagged)
 
     def factor_own(self, lay: Layout, nu: np.ndarray, rhs: np.ndarray, keep: np.ndarray) -> tuple[Solution, dict]:
@@ -196,32 +253,51 @@ class NumbaBackend:
         Solution
             S0 (sources of the own panels).
         dict
-            The state of pass 1 (LU factors, own potential matrices, kept matrices).
+            The state of pass 1 (LU factors, own potential matrices, kept matrices), in a buffer of the
+            thread's arena that :meth:`twin_wave` gives back (it uses the state up).
         """
         S, N = lay.length.shape
         nbs, F, K = lay.nb, nu.shape[1], rhs.shape[-1]
         n_keep = int(np.max(keep, initial=-1)) + 1
-        state = {"lu": np.empty((S, F, N, N), complex), "piv": np.zeros((S, F, N), np.intp),
-                 "pmat": np.empty((S, F, nbs, N), complex), "a_keep": np.empty((S, max(n_keep, 1), N, N), complex),
-                 "anorm": np.zeros((S, F)), "sources": np.zeros((S, F, K, N), complex),
-                 "potential": np.zeros((S, F, K, nbs), complex), "far": np.zeros((S, F, K, 2), complex),
-                 "est": np.zeros((S, F)), "failed": np.zeros((S, F), bool)}
+        own = lay.entries[0]
+        if isinstance(own, MirroredHalf):  # symmetric and antisymmetric halves (numba_one_way.factor_own)
+            half = own.half
+            n, nbh, nblk = half.length.shape[1], half.nb, 2
+            closed = tuple(np.stack(parts, axis=1) for parts in
+                           zip(self._closed_form(half, (1.0, 1.0)), self._closed_form(half, (1.0, -1.0))))
+            blocks = (*half_panels(lay.nb, lay.nl), np.ascontiguousarray(own.flat), np.ascontiguousarray(own.same))
+        else:
+            n, nbh, nblk = N, nbs, 1
+            closed = tuple(part[:, None] for part in self._closed_form(lay, (1.0,)))
+            blocks = (np.arange(N), np.arange(N), np.zeros(0, np.intp), np.zeros(0, bool))
+        buffer, (lu, pmat, a_keep, ff) = _ARENA.take([(S, F, nblk, n, n), (S, F, nblk, nbh, n),
+                                                      (S, max(n_keep, 1), N, N), (S, F, N)])
+        state = {"buffer": buffer, "lu": lu, "piv": np.zeros((S, F, nblk, n), np.intp), "pmat": pmat,
+                 "a_keep": a_keep, "anorm": np.zeros((S, F)), "ff": ff,
+                 "sources": np.zeros((S, F, K, N), complex), "potential": np.zeros((S, F, K, nbs), complex),
+                 "far": np.zeros((S, F, K, 2), complex), "est": np.zeros((S, F)), "failed": np.zeros((S, F), bool)}
         block = max(1, SECTION_BLOCK * numba_wave.threads())
         work = _Work(lay, min(block, S), F, False)
-        rank_phi, rank_dn, fnz_img = self._closed_form(lay, (1.0,))
         b_all = np.zeros((S, N, K), complex)
         b_all[:, :nbs] = rhs
         for lo in range(0, S, block):
             hi = min(S, lo + block)
+            b = hi - lo
             if work.half is not None:
                 for k, part in enumerate(work.half):
-                    self._accumulate(lay.entries[0].half, k, nu, 1.0, part, lo, hi)
-            self._own(lay, nu, work, work.out, lo, hi)
-            numba_one_way.factor_own(work.out[0][: hi - lo], work.out[1][: hi - lo], rank_phi[lo:hi], rank_dn[lo:hi],
-                                     fnz_img[lo:hi], nu[lo:hi], b_all[lo:hi], lay.ff_y[0][lo:hi], lay.ff_z[lo:hi],
-                                     lay.ff_w[lo:hi], lay.ng, nbs, keep, state, lo)
+                    self._accumulate(own.half, k, nu, 1.0, part, lo, hi)
+                (ap, ad), (bp, bd) = ((x[:b] for x in part) for part in work.half)
+                tp, td = (ap, bp), (ad, bd)
+            else:
+                self._own(lay, nu, work, work.out, lo, hi)
+                tp, td = (work.out[0][:b],) * 2, (work.out[1][:b],) * 2
+            numba_one_way.factor_own(tp, td, tuple(x[lo:hi] for x in closed), nu[lo:hi], b_all[lo:hi],
+                                     lay.ff_y[0][lo:hi], lay.ff_z[lo:hi], lay.ff_w[lo:hi], lay.ng, keep, blocks,
+                                     state, lo)
+        work.release()
         state["rhs"] = b_all
         state["keep"] = np.asarray(keep, np.intp)
+        state["blocks"] = blocks[:2]
         return Solution(state["sources"], state["potential"], state["far"], self._bad(state)), state
 
     @staticmethod
@@ -274,7 +350,10 @@ class NumbaBackend:
             numba_one_way.solve_twin_wave(
                 work.out[0][: hi - lo], work.out[1][: hi - lo], rank_phi[lo:hi], rank_dn[lo:hi], fnz_img[lo:hi],
                 nu[lo:hi], state["rhs"][lo:hi], sigma_b[lo:hi], target[lo:hi], wave[lo:hi], eps, lay.ff_y[0][lo:hi],
-                lay.ff_y[1][lo:hi], lay.ff_z[lo:hi], lay.ff_w[lo:hi], lay.ng, nbs, state["keep"], state, out3, out2, lo)
+                lay.ff_y[1][lo:hi], lay.ff_z[lo:hi], lay.ff_w[lo:hi], lay.ng, state["keep"], state["blocks"], state,
+                out3, out2, lo)
+        work.release()
+        _ARENA.give(state.pop("buffer"))  # the state's factors are used up
         sol3 = Solution(out3["sources"], out3["potential"], out3["far"], self._bad(out3))
         if not n_keep:
             return sol3, None

@@ -209,6 +209,12 @@ class NumpyBackend:
                 far2[:, :, k, side] = np.einsum("sfj,sfjm->sfm", f0[side][:, cols] + e * f1[side][:, cols], sigma)
         return sol3, Solution(src2, pot2, far2, bad2)
 
+    def one_way_work_per_frequency(self, lay: Layout, n_modes: int) -> int:
+        """Elements per frequency of the one-way scheme: the own and twin sets' dense matrices, the right-hand
+        sides and strengths, and the entries' temporaries."""
+        S, N = lay.length.shape
+        return S * (2 * (lay.nb + N) * N + 4 * N * n_modes) + self.work_per_frequency(lay, (Problem((1.0,), np.arange(1)),))
+
     def work_per_frequency(self, lay: Layout, problems: Sequence[Problem]) -> int:
         """Work-array elements per frequency: the entries' temporaries and the dense matrices."""
         S, N = lay.length.shape

@@ -11,7 +11,8 @@ systems. It supplies:
   :class:`Problem` at every (section, frequency), returned as body potentials,
   far-field amplitudes and a flag (:class:`Solution`);
 - ``work_per_frequency(lay, problems)``: the work-array size per frequency,
-  to cut the frequencies into chunks;
+  to cut the frequencies into chunks (``one_way_work_per_frequency(lay, n_modes)``:
+  the same for the one-way scheme's two passes);
 - ``factor_own(lay, nu, rhs, keep)`` and ``twin_wave(lay, nu, state, sigma_b,
   target, wave, eps)``: the one-way scheme S3 (:mod:`.one_way`): S0 with the own set's
   systems factorised and kept, then the twin's strengths sigma_B on the twin
@@ -115,6 +116,8 @@ class Backend(Protocol):
     def solve(self, lay: Layout, nu: np.ndarray, problems: Sequence[Problem], rhs: np.ndarray) -> Solution: ...
 
     def work_per_frequency(self, lay: Layout, problems: Sequence[Problem]) -> int: ...
+
+    def one_way_work_per_frequency(self, lay: Layout, n_modes: int) -> int: ...
 
     def factor_own(self, lay: Layout, nu: np.ndarray, rhs: np.ndarray, keep: np.ndarray) -> tuple[Solution, dict]: ...
 

@@ -441,9 +441,7 @@ def _one_way(c: _Contours, om: np.ndarray, nu: np.ndarray, need: np.ndarray, mod
                    "flagged": np.zeros((int(d["g"].sum()), nf), bool)} for d in solved]
            for name, nf in (("s0", F), ("s3", F), ("s2", cols2.size))}
     order = np.argsort(nu[0], kind="stable")  # the kernel's ascending order (the same grid for every section)
-    per_freq = sum(int(d["g"].sum()) * d["lay"].length.shape[1] * (2 * d["lay"].length.shape[1] + d["lay"].nb)
-                   for d in solved) + max(be.work_per_frequency(d["lay"], (Problem((1.0,), np.arange(K)),))
-                                          for d in solved)
+    per_freq = sum(be.one_way_work_per_frequency(d["lay"], K) for d in solved)
     chunk = max(1, int(max_chunk // max(per_freq, 1)))
     for f0 in range(0, F, chunk):
         fs = order[f0:f0 + chunk]

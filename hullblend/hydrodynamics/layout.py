@@ -37,7 +37,8 @@ from ..conventions import TOL
 
 __all__ = [
     "Entries", "Layout", "LayoutBuilders", "MirroredHalf", "build_layout", "entries_numpy", "far_field", "gauss",
-    "gauss_points", "log_integral", "mirror_maps", "mode_normals", "pair_classes", "rankine_numpy", "segments", "with_lid",
+    "gauss_points", "half_panels", "log_integral", "mirror_maps", "mode_normals", "pair_classes", "rankine_numpy",
+    "segments", "with_lid",
     "ADJACENT", "NEAR", "PAIR_NEAR", "PAIR_LONG", "PAIR_WAVE", "PAIR_FAR",
 ]
 
@@ -198,16 +199,9 @@ class LayoutBuilders(Protocol):
                 fnz: np.ndarray, seg: dict, mult: float, off: float, rules: tuple, single: bool) -> Entries: ...
 
 
-def mirror_maps(nb: int, nl: int) -> tuple[np.ndarray, np.ndarray]:
-    """Index maps of a symmetric contour (nb body, nl lid panels, both even) onto its port half.
-
-    Full order: starboard waterline -> keel -> port waterline, then the lid from the port to
-    the starboard waterline point; the port half: keel -> port waterline (nb / 2 panels), then
-    its lid from the port waterline point to y = 0 (nl / 2). Returns ``flat`` and ``same`` of
-    :class:`MirroredHalf`.
-    """
+def _half_index(nb: int, nl: int) -> tuple[np.ndarray, np.ndarray]:
+    """The port-half panel h(i) each full panel i is or mirrors, and whether it mirrors it (see :func:`mirror_maps`)."""
     nh, lh = nb // 2, nl // 2
-    n_half = nh + lh
     i = np.arange(nb + nl)
     h = np.empty(nb + nl, np.intp)
     mirrored = np.empty(nb + nl, bool)
@@ -217,9 +211,36 @@ def mirror_maps(nb: int, nl: int) -> tuple[np.ndarray, np.ndarray]:
     port = lid < lh
     h[nb:] = np.where(port, nh + lid, nh + (nl - 1 - lid))
     mirrored[nb:] = ~port
+    return h, mirrored
+
+
+def mirror_maps(nb: int, nl: int) -> tuple[np.ndarray, np.ndarray]:
+    """Index maps of a symmetric contour (nb body, nl lid panels, both even) onto its port half.
+
+    Full order: starboard waterline -> keel -> port waterline, then the lid from the port to
+    the starboard waterline point; the port half: keel -> port waterline (nb / 2 panels), then
+    its lid from the port waterline point to y = 0 (nl / 2). Returns ``flat`` and ``same`` of
+    :class:`MirroredHalf`.
+    """
+    h, mirrored = _half_index(nb, nl)
+    n_half = (nb + nl) // 2
     flat = (h[:, None] * n_half + h[None, :]).ravel()
     same = (mirrored[:, None] == mirrored[None, :]).ravel()
     return flat, same
+
+
+def half_panels(nb: int, nl: int) -> tuple[np.ndarray, np.ndarray]:
+    """The full panels of each port-half panel of a symmetric contour (order of :func:`mirror_maps`).
+
+    Returns ``port`` and ``starboard``, shape ((nb + nl) / 2,): the full-contour index of
+    port-half panel h and of its mirror image (body panels first, as in the half).
+    """
+    h, mirrored = _half_index(nb, nl)
+    port = np.empty(h.size // 2, np.intp)
+    starboard = np.empty(h.size // 2, np.intp)
+    port[h[~mirrored]] = np.flatnonzero(~mirrored)
+    starboard[h[mirrored]] = np.flatnonzero(mirrored)
+    return port, starboard
 
 
 def gauss_points(seg: dict, mult: float, off: float, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

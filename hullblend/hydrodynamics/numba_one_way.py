@@ -112,75 +112,172 @@ def _norm1(x, n, K):
     return out
 
 
+@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
+def _split(x, port, stbd, y):
+    """Full vectors x (N, K) into the blocks y (n_blocks, n, K): y[0] = x (one block), or the symmetric and
+    antisymmetric parts y[0] = (x_port + x_stbd) / 2, y[1] = (x_port - x_stbd) / 2 over the port half."""
+    for h in range(y.shape[1]):
+        for k in range(y.shape[2]):
+            p = x[port[h], k]
+            if y.shape[0] == 1:
+                y[0, h, k] = p
+            else:
+                q = x[stbd[h], k]
+                y[0, h, k] = 0.5 * (p + q)
+                y[1, h, k] = 0.5 * (p - q)
+
+
+@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
+def _join(y, port, stbd, x):
+    """The inverse of :func:`_split`: x_port = y[0] + y[1], x_stbd = y[0] - y[1] (one block: x = y[0])."""
+    for h in range(y.shape[1]):
+        for k in range(y.shape[2]):
+            if y.shape[0] == 1:
+                x[port[h], k] = y[0, h, k]
+            else:
+                x[port[h], k] = y[0, h, k] + y[1, h, k]
+                x[stbd[h], k] = y[0, h, k] - y[1, h, k]
+
+
+@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
+def _own_potential(pm, y, port, stbd, v, out):
+    """Body potentials out (nb, K) of the block strengths y: v[b] = pm[b] y[b] (pm (n_blocks, nb_h, n)), joined."""
+    for blk in range(pm.shape[0]):
+        for i in range(pm.shape[1]):
+            for k in range(y.shape[2]):
+                acc = 0j
+                for j in range(pm.shape[2]):
+                    acc += pm[blk, i, j] * y[blk, j, k]
+                v[blk, i, k] = acc
+    _join(v, port, stbd, out)
+
+
+@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
+def _norm1_blocks(m):
+    """Largest column 1-norm of the full matrix of the blocks m (n_blocks, n, n): the matrix itself, or
+    [[A, B], [B, A]] over the two halves with m[0] = A + B, m[1] = A - B."""
+    n = m.shape[1]
+    if m.shape[0] == 1:
+        return _norm1(m[0], n, n)
+    out = 0.0
+    for j in range(n):
+        acc = 0.0
+        for i in range(n):
+            acc += 0.5 * (_mod(m[0, i, j] + m[1, i, j]) + _mod(m[0, i, j] - m[1, i, j]))
+        out = max(out, acc)
+    return out
+
+
+@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
+def _expand(m, flat, same, out):
+    """The full (N, N) matrix of the blocks m (:func:`_norm1_blocks`) into out; ``flat``, ``same`` as
+    :class:`~.layout.MirroredHalf` (A[h(i), h(j)] on the same side, B[h(i), h(j)] across)."""
+    if m.shape[0] == 1:
+        out[...] = m[0]
+        return
+    n = m.shape[1]
+    N = out.shape[0]
+    for p in range(N * N):
+        q = flat[p]
+        a0 = m[0, q // n, q % n]
+        a1 = m[1, q // n, q % n]
+        out[p // N, p % N] = 0.5 * (a0 + a1) if same[p] else 0.5 * (a0 - a1)
+
+
 @numba.njit(cache=True, parallel=True, fastmath=_FAST_FINITE)
-def _factor_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, ffy, ffz, ffw, ng, nb, keep, lu, piv, pmat, a_keep,
-                anorm, sources, potential, far, est, failed):
+def _factor_all(tpa, tda, tpb, tdb, cf_phi, cf_dn, cf_img, nu, rhs, ffy, ffz, ffw, ng, keep, port, stbd, flat, same,
+                lu, piv, pmat, a_keep, anorm, ffs, sources, potential, far, est, failed):
     S, F = nu.shape
     N = rhs.shape[1]
     K = rhs.shape[2]
+    nblk, n = lu.shape[2], lu.shape[3]
+    nbh = pmat.shape[3]
+    nb = potential.shape[3]
     for s_ in numba.prange(S):
         b = np.empty((N, K), np.complex128)
-        ff = np.empty(N, np.complex128)
-        tdt = np.empty((F, N * N), np.complex128)  # the wave part frequency-major: contiguous rows below
-        for p in range(N * N):
-            for f in range(F):
-                tdt[f, p] = td[s_, p, f]
-        for p in range(nb * N):
-            for f in range(F):
-                pmat[s_, f, p // N, p % N] = tp[s_, p, f] + rank_phi[s_, p]
+        y = np.empty((nblk, n, K), np.complex128)
+        v = np.empty((nblk, nbh, K), np.complex128)
+        pb = np.empty((nb, K), np.complex128)
+        tdt = np.empty((nblk, F, n * n), np.complex128)  # the blocks' wave parts frequency-major
+        for blk in range(nblk):
+            sg = 1.0 if blk == 0 else -1.0
+            for p in range(n * n):
+                for f in range(F):
+                    tdt[blk, f, p] = tda[s_, p, f] + sg * tdb[s_, p, f] if nblk == 2 else tda[s_, p, f]
+            for p in range(nbh * n):
+                for f in range(F):
+                    w = tpa[s_, p, f] + sg * tpb[s_, p, f] if nblk == 2 else tpa[s_, p, f]
+                    pmat[s_, f, blk, p // n, p % n] = w + cf_phi[s_, blk, p]
         for f in range(F):
-            a = lu[s_, f]
             tn = 2.0 * nu[s_, f]
-            row = tdt[f]
-            for i in range(N):
-                for j in range(N):
-                    p = i * N + j
-                    a[i, j] = row[p] + (rank_dn[s_, p] + tn * fnz_img[s_, p])
+            m = lu[s_, f]
+            for blk in range(nblk):
+                row = tdt[blk, f]
+                for i in range(n):
+                    for j in range(n):
+                        p = i * n + j
+                        m[blk, i, j] = row[p] + (cf_dn[s_, blk, p] + tn * cf_img[s_, blk, p])
             if keep[f] >= 0:
-                a_keep[s_, keep[f]] = a
-            an = _norm1(a, N, N)
+                _expand(m, flat, same, a_keep[s_, keep[f]])
+            an = _norm1_blocks(m)
             anorm[s_, f] = an
             for i in range(N):
                 for k in range(K):
                     b[i, k] = rhs[s_, i, k]
             bn = _norm1(b, N, K)
-            if not lu_factor(a, piv[s_, f]):
+            ok = True
+            for blk in range(nblk):
+                ok = ok and lu_factor(m[blk], piv[s_, f, blk])
+            if not ok:
                 failed[s_, f] = True
                 continue
-            lu_solve(a, piv[s_, f], b)
+            _split(b, port, stbd, y)
+            for blk in range(nblk):
+                lu_solve(m[blk], piv[s_, f, blk], y[blk])
+            _join(y, port, stbd, b)
             est[s_, f] = an * _norm1(b, N, K) / (bn if bn > 0 else 1.0)
+            _own_potential(pmat[s_, f], y, port, stbd, v, pb)
             for k in range(K):
                 for j in range(N):
                     sources[s_, f, k, j] = b[j, k]
                 for i in range(nb):
-                    acc = 0j
-                    for j in range(N):
-                        acc += pmat[s_, f, i, j] * b[j, k]
-                    potential[s_, f, k, i] = acc
-            far_factors(s_, f, nu, ffy, ffy, 0.0, ffz, ffw, ng, ff)
+                    potential[s_, f, k, i] = pb[i, k]
+            far_factors(s_, f, nu, ffy, ffy, 0.0, ffz, ffw, ng, ffs[s_, f])  # kept for pass 2
             for k in range(K):
-                far[s_, f, k, 0], far[s_, f, k, 1] = far_amplitudes(ff, b, k)
+                far[s_, f, k, 0], far[s_, f, k, 1] = far_amplitudes(ffs[s_, f], b, k)
 
 
-def factor_own(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, ff_y, ff_z, ff_w, ng, nb, keep, state, lo):
+def factor_own(tp, td, closed, nu, rhs, ff_y, ff_z, ff_w, ng, keep, blocks, state, lo):
     """Pass 1 on the sections lo:lo + b of a chunk: factorise the own-hull systems, solve S0 (see the module docstring).
+
+    The own system goes in one block (G_AA itself) or, for a symmetric section, in its symmetric and
+    antisymmetric halves: with the port half's own influences A and their mirror's B, G_AA is
+    [[A, B], [B, A]] over (port, starboard), and (A + B) s = (r_port + r_stbd) / 2, (A - B) a =
+    (r_port - r_stbd) / 2 give sigma_port = s + a, sigma_stbd = s - a: two (N/2)^3 factorisations,
+    a quarter of one N^3.
 
     Parameters
     ----------
-    tp, td : ndarray, complex, shape (b, nb * N, F), (b, N * N, F)
-        Own set's wave parts (:func:`~.numba_wave.accumulate_pf`).
-    rank_phi : ndarray, shape (b, nb * N); rank_dn, fnz_img : (b, N * N)
-        Own set's closed-form parts.
+    tp, td : tuple of ndarray, complex, shapes (b, nb_h * n, F), (b, n * n, F)
+        Wave parts (:func:`~.numba_wave.accumulate_pf`): (own, own) for one block (n = N, nb_h = nb),
+        (A, B) of the port half for two (n = N / 2, nb_h = nb / 2).
+    closed : tuple of ndarray
+        The blocks' closed-form parts (b, n_blocks, nb_h * n), (b, n_blocks, n * n), (b, n_blocks, n * n):
+        Rankine potential, its normal derivative, nz times the image's (A + B and A - B for two blocks).
     nu : ndarray, shape (b, F)
     rhs : ndarray, complex, shape (b, N, K)
         Normal velocities of the modes (zero on lid rows).
     ff_y, ff_z, ff_w : ndarray, shape (b, N * ng)
         Own set's far-field Gauss points and weights.
     keep : ndarray of int, shape (F,)
-        Index into ``state["a_keep"]`` of the columns whose matrix is kept for S2, -1 elsewhere.
+        Index into ``state["a_keep"]`` of the columns whose full matrix is kept for S2, -1 elsewhere.
+    blocks : tuple of ndarray
+        ``port``, ``stbd`` (n,): the full panels of each block row (:func:`~.layout.half_panels`; one
+        block: arange(N)), ``flat``, ``same`` of :class:`~.layout.MirroredHalf` (empty for one block).
     state : dict
-        Chunk arrays (section axis over the whole chunk): ``lu`` (S, F, N, N), ``piv`` (S, F, N),
-        ``pmat`` (S, F, nb, N), ``a_keep`` (S, F2, N, N), ``anorm`` (S, F) and the S0 results
+        Chunk arrays (section axis over the whole chunk): ``lu`` (S, F, n_blocks, n, n), ``piv``
+        (S, F, n_blocks, n), ``pmat`` (S, F, n_blocks, nb_h, n), ``a_keep`` (S, F2, N, N), ``anorm`` (S, F),
+        the far-field factors ``ff`` (S, F, N) (:func:`~.numba_solve.far_factors`) and the S0 results
         ``sources`` (S, F, K, N), ``potential`` (S, F, K, nb), ``far`` (S, F, K, 2), ``est``, ``failed`` (S, F).
     lo : int
         First section of the block in the chunk arrays.
@@ -188,23 +285,32 @@ def factor_own(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, ff_y, ff_z, ff_w, ng
     b = nu.shape[0]
     sl = slice(lo, lo + b)
     c = np.ascontiguousarray
-    _factor_all(tp, td, c(rank_phi), c(rank_dn), c(fnz_img), c(nu, dtype=float), c(rhs, dtype=complex), c(ff_y),
-                c(ff_z), c(ff_w), int(ng), int(nb), c(keep, dtype=np.intp), state["lu"][sl], state["piv"][sl],
-                state["pmat"][sl], state["a_keep"][sl], state["anorm"][sl], state["sources"][sl],
-                state["potential"][sl], state["far"][sl], state["est"][sl], state["failed"][sl])
+    _factor_all(tp[0], td[0], tp[1], td[1], *(c(x) for x in closed), c(nu, dtype=float), c(rhs, dtype=complex),
+                c(ff_y), c(ff_z), c(ff_w), int(ng), c(keep, dtype=np.intp), *blocks,
+                *(state[k][sl] for k in ("lu", "piv", "pmat", "a_keep", "anorm", "ff", "sources", "potential", "far",
+                                         "est", "failed")))
 
 
 @numba.njit(cache=True, parallel=True, fastmath=_FAST_FINITE)
-def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave, eps, ffy0, ffy1, ffz, ffw, ng, nb, keep,
-              lu, piv, pmat, a_keep, anorm, failed0, src0, pot0, far0, est0, src3, pot3, far3, est3, fail3, src2, pot2,
-              far2, est2, fail2):
+def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave, eps, ffy0, ffy1, ffz, ffw, ng, keep,
+              port, stbd, lu, piv, pmat, a_keep, anorm, ffs, failed0, src0, pot0, far0, est0, src3, pot3, far3, est3,
+              fail3, src2, pot2, far2, est2, fail2):
     S, F = nu.shape
     N = rhs.shape[1]
     K = rhs.shape[2]
+    nblk, n = lu.shape[2], lu.shape[3]
+    nbh = pmat.shape[3]
+    nb = pot0.shape[3]
     for s_ in numba.prange(S):
         b = np.empty((N, K), np.complex128)
+        y = np.empty((nblk, n, K), np.complex128)
+        v = np.empty((nblk, nbh, K), np.complex128)
+        pb = np.empty((nb, K), np.complex128)
+        r = np.empty((N, 1), np.complex128)
+        y1 = np.empty((nblk, n, 1), np.complex128)
+        v1 = np.empty((nblk, nbh, 1), np.complex128)
+        pb1 = np.empty((nb, 1), np.complex128)
         dab = np.empty((N, N), np.complex128)
-        ff0 = np.empty(N, np.complex128)
         ff1 = np.empty(N, np.complex128)
         tdt = np.empty((F, N * N), np.complex128)  # frequency-major copies of the twin's wave parts
         tpt = np.empty((F, nb * N), np.complex128)
@@ -225,11 +331,7 @@ def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave
                     continue
             tn = 2.0 * nu[s_, f]
             row = tdt[f]
-            for i in range(N):
-                for j in range(N):
-                    p = i * N + j
-                    dab[i, j] = row[p] + (rank_dn[s_, p] + tn * fnz_img[s_, p])
-            far_factors(s_, f, nu, ffy0, ffy0, 0.0, ffz, ffw, ng, ff0)
+            ff0 = ffs[s_, f]
             if wave[s_, f] and failed0[s_, f]:
                 fail3[s_, f] = True
             elif wave[s_, f]:
@@ -243,33 +345,41 @@ def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave
                         c = target[s_, f, k] / have
                         for j in range(N):
                             sigma_b[s_, f, k, j] *= c
-                for i in range(N):  # r - G_AB sigma_B
+                for i in range(N):  # r - G_AB sigma_B, G_AB = wave part + closed form
                     for k in range(K):
-                        acc = rhs[s_, i, k]
-                        for j in range(N):
-                            acc -= dab[i, j] * sigma_b[s_, f, k, j]
-                        b[i, k] = acc
+                        b[i, k] = rhs[s_, i, k]
+                    for j in range(N):
+                        p = i * N + j
+                        g = row[p] + (rank_dn[s_, p] + tn * fnz_img[s_, p])
+                        for k in range(K):
+                            b[i, k] -= g * sigma_b[s_, f, k, j]
                 bn = _norm1(b, N, K)
-                lu_solve(lu[s_, f], piv[s_, f], b)
+                _split(b, port, stbd, y)
+                for blk in range(nblk):
+                    lu_solve(lu[s_, f, blk], piv[s_, f, blk], y[blk])
+                _join(y, port, stbd, b)
                 est3[s_, f] = anorm[s_, f] * _norm1(b, N, K) / (bn if bn > 0 else 1.0)
+                _own_potential(pmat[s_, f], y, port, stbd, v, pb)
                 for k in range(K):
                     for j in range(N):
                         src3[s_, f, k, j] = b[j, k]
                     for i in range(nb):  # own set times sigma_A plus the twin block times sigma_B
-                        acc = 0j
+                        acc = pb[i, k]
                         for j in range(N):
-                            p = i * N + j
-                            acc += pmat[s_, f, i, j] * b[j, k] + tpt[f, p] * sigma_b[s_, f, k, j]
+                            acc += tpt[f, i * N + j] * sigma_b[s_, f, k, j]
                         pot3[s_, f, k, i] = acc
                     far3[s_, f, k, 0], far3[s_, f, k, 1] = far_amplitudes(ff0, b, k)
             f2 = keep[f]
             if f2 < 0:
                 continue
+            for i in range(N):
+                for j in range(N):
+                    p = i * N + j
+                    dab[i, j] = row[p] + (rank_dn[s_, p] + tn * fnz_img[s_, p])
             for k in range(K):  # S2: G_AA + eps G_AB, one system per mode (eps of the mode)
                 e = eps[k]
                 a2 = a_keep[s_, f2] + e * dab
                 an = _norm1(a2, N, N)
-                r = np.empty((N, 1), np.complex128)
                 for i in range(N):
                     r[i, 0] = rhs[s_, i, k]
                 bn = _norm1(r, N, 1)
@@ -279,28 +389,29 @@ def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave
                     continue
                 lu_solve(a2, p2, r)
                 est2[s_, f2] = max(est2[s_, f2], an * _norm1(r, N, 1) / (bn if bn > 0 else 1.0))
+                _split(r, port, stbd, y1)
+                _own_potential(pmat[s_, f], y1, port, stbd, v1, pb1)
                 for j in range(N):
                     src2[s_, f2, k, j] = r[j, 0]
                 for i in range(nb):
-                    acc = 0j
+                    acc = pb1[i, 0]
                     for j in range(N):
-                        p = i * N + j
-                        acc += (pmat[s_, f, i, j] + e * tpt[f, p]) * r[j, 0]
+                        acc += e * tpt[f, i * N + j] * r[j, 0]
                     pot2[s_, f2, k, i] = acc
                 far_factors(s_, f, nu, ffy0, ffy1, e, ffz, ffw, ng, ff1)  # own + eps mirror set
                 far2[s_, f2, k, 0], far2[s_, f2, k, 1] = far_amplitudes(ff1, r, 0)
 
 
-def solve_twin_wave(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave, eps, ff_y0, ff_y1, ff_z, ff_w, ng, nb,
-                    keep, state, out3, out2, lo):
+def solve_twin_wave(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave, eps, ff_y0, ff_y1, ff_z, ff_w, ng,
+                    keep, blocks, state, out3, out2, lo):
     """Pass 2 on the sections lo:lo + b of a chunk: S3 by back-substitution, S2 at the kept columns.
 
     Parameters
     ----------
     tp, td : ndarray, complex, shape (b, nb * N, F), (b, N * N, F)
         The mirror (twin) set's wave parts.
-    rank_phi, rank_dn, fnz_img
-        The mirror set's closed-form parts (as :func:`factor_own`).
+    rank_phi : ndarray, shape (b, nb * N); rank_dn, fnz_img : (b, N * N)
+        The mirror set's closed-form parts: Rankine potential, its normal derivative, nz times the image's.
     sigma_b : ndarray, complex, shape (b, F, K, N)
         The twin's strengths eps sigma_S0 of the origin section on the mirror set's panels (scaled here, in
         place, by the factor that gives their wave towards A the value ``target``).
@@ -312,8 +423,8 @@ def solve_twin_wave(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target
         Twin symmetry of each mode.
     ff_y0, ff_y1 : ndarray, shape (b, N * ng)
         Far-field Gauss points of the own and the mirror set.
-    keep, state
-        As :func:`factor_own` (its pass-1 arrays).
+    keep, blocks, state
+        As :func:`factor_own` (``blocks``: ``port``, ``stbd``; ``state``: its pass-1 arrays).
     out3, out2 : dict
         ``sources``, ``potential``, ``far``, ``est``, ``failed`` of S3 (chunk shape) and of S2 at the kept columns.
     """
@@ -322,9 +433,8 @@ def solve_twin_wave(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target
     c = np.ascontiguousarray
     _twin_all(tp, td, c(rank_phi), c(rank_dn), c(fnz_img), c(nu, dtype=float), c(rhs, dtype=complex),
               c(sigma_b, dtype=complex), c(target, dtype=complex), c(wave, dtype=np.bool_), c(eps, dtype=float),
-              c(ff_y0), c(ff_y1), c(ff_z), c(ff_w), int(ng), int(nb),
-              c(keep, dtype=np.intp), state["lu"][sl], state["piv"][sl], state["pmat"][sl], state["a_keep"][sl],
-              state["anorm"][sl], state["failed"][sl], state["sources"][sl], state["potential"][sl], state["far"][sl],
-              state["est"][sl],
+              c(ff_y0), c(ff_y1), c(ff_z), c(ff_w), int(ng), c(keep, dtype=np.intp), *blocks,
+              *(state[k][sl] for k in ("lu", "piv", "pmat", "a_keep", "anorm", "ff", "failed", "sources", "potential",
+                                       "far", "est")),
               *(out3[k][sl] for k in ("sources", "potential", "far", "est", "failed")),
               *(out2[k][sl] for k in ("sources", "potential", "far", "est", "failed")))

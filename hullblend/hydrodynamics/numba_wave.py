@@ -71,8 +71,9 @@ def k_series(s: float, t: float, small: bool) -> complex:
 @numba.njit(cache=True, fastmath=True, parallel=True)
 def _kernel(sec, pair, X, Ya, sg, lnr, theta, w, fny, fnz, n_single, pair2, w2, fny2, fnz2, sg2, nu_lo, nu_hi,
             nu, lnnu, tab, s0, hs, ns_, t0, ht, nt_, factor, n_phi, phi, dn, order, offsets, s_base,
-            src, py, pz, qy, qz, n_col):
-    """Accumulate factor * (wave-part influences) into phi (S_b, n_phi, F) and dn (S_b, N*N, F), complex.
+            src, py, pz, qy, qz, n_col, zero):
+    """Accumulate factor * (wave-part influences) into phi (S_b, n_phi, F) and dn (S_b, N*N, F), complex
+    (``zero``: set a section's rows to zero first, in its own thread).
 
     ``offsets`` spans a block of consecutive sections starting at section ``s_base``
     (row s - s_base of ``phi`` and ``dn``; ``nu`` and ``lnnu`` are indexed by the section itself).
@@ -92,6 +93,9 @@ def _kernel(sec, pair, X, Ya, sg, lnr, theta, w, fny, fnz, n_single, pair2, w2, 
     n_f = nu.shape[1]
     two_pi = 2.0 * math.pi
     for sidx in numba.prange(offsets.size - 1):
+        if zero:
+            phi[sidx] = 0.0
+            dn[sidx] = 0.0
         _section(sidx, sec, pair, X, Ya, sg, lnr, theta, w, fny, fnz, n_single, pair2, w2, fny2, fnz2, sg2,
                  nu_lo, nu_hi, nu, lnnu, tab, s0, hs, ns_, t0, ht, nt_, factor, n_phi, phi, dn, order, offsets, n_f, two_pi,
                  s_base, src, py, pz, qy, qz, n_col)
@@ -237,7 +241,7 @@ def _by_section(sec: np.ndarray, n_sections: int) -> tuple[np.ndarray, np.ndarra
 
 
 def accumulate_pf(ent: Any, nu: np.ndarray, tab: Any, factor: float, nb: int, N: int, tp: np.ndarray, td: np.ndarray,
-                  sections: tuple[int, int] | None = None) -> None:
+                  sections: tuple[int, int] | None = None, zero: bool = False) -> None:
     """Add ``factor`` times the wave-part influences of the entries ``ent``, in the kernel's own layout (no copies).
 
     Parameters
@@ -257,6 +261,9 @@ def accumulate_pf(ent: Any, nu: np.ndarray, tab: Any, factor: float, nb: int, N:
     sections : (int, int), optional
         The block of sections lo <= s < hi to accumulate (rows s - lo of ``tp`` and ``td``,
         S_b = hi - lo); default all S. Blocks of a few sections keep the work arrays in cache.
+    zero : bool
+        Set ``tp`` and ``td`` to the influences instead of adding to them (each section's rows
+        zeroed by the thread that fills them: no separate pass over the arrays).
     """
     nu = np.ascontiguousarray(nu, dtype=float)
     S = nu.shape[0]
@@ -272,6 +279,9 @@ def accumulate_pf(ent: Any, nu: np.ndarray, tab: Any, factor: float, nb: int, N:
         tds = np.zeros_like(td)
         accumulate_pf(ent, nu[np.arange(S)[:, None], perm], tab, factor, nb, N, tps, tds, (lo, hi))
         rows = np.arange(hi - lo)[:, None]
+        if zero:
+            tp[...] = 0.0
+            td[...] = 0.0
         tp[rows, :, perm[lo:hi]] += tps.transpose(0, 2, 1)
         td[rows, :, perm[lo:hi]] += tds.transpose(0, 2, 1)
         return
@@ -279,7 +289,7 @@ def accumulate_pf(ent: Any, nu: np.ndarray, tab: Any, factor: float, nb: int, N:
         ent.sec, ent.pair, ent.X, ent.Ya, ent.sg, ent.lnr, ent.theta, ent.w, ent.fny, ent.fnz,
         ent.n_single, ent.pair2, ent.w2, ent.fny2, ent.fnz2, ent.sg2, ent.nu_lo, ent.nu_hi, nu, np.log(nu),
         tab.by_angle, tab.s0, tab.hs, tab.ns, tab.t0, tab.ht, tab.nt, factor, nb * N, tp, td, order,
-        offsets[lo:hi + 1], lo, ent.src, ent.py, ent.pz, ent.qy, ent.qz, N,
+        offsets[lo:hi + 1], lo, ent.src, ent.py, ent.pz, ent.qy, ent.qz, N, bool(zero),
     )
 
 
