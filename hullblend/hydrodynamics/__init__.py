@@ -77,7 +77,8 @@ Modules, in import order (a module imports only those above it)::
     numba_wave      compiled wave-part kernel (numba, extra ``hullblend[fast]``)
     numba_layout    compiled layout builders
     numba_solve     compiled LAPACK solve, potentials and far-field amplitudes
-    numba_one_way   compiled S3: own systems factorised once, S0 and the twin-wave back-substitution
+    numba_one_way   compiled S3: own systems factorised once (symmetric sections in two halves), S0 and
+                    the twin-wave back-substitution
     backend_numba   the numba backend (imported only when selected)
     resonances      irregular_frequency_bound, water_column_resonance
     one_way         S3: the origin sections of the twin's wave (origin_pairs) and the method

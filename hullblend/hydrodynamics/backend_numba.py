@@ -8,10 +8,14 @@ amplitudes, in parallel over sections (no (S, F, N, N) matrices in numpy).
 Sections go in blocks of :data:`SECTION_BLOCK` per thread, so that the
 wave-part work arrays (a few MB per block) are reused from block to block and
 stay in cache instead of being faulted in fresh (measured: allocating them for
-all sections at once cost more than the kernel itself). With a
-:class:`~.layout.MirroredHalf` own set (a twin of symmetric sections) the
-own-hull part is computed on the port half and expanded
-(:func:`~.numba_wave.expand_mirrored`). Systems LAPACK fails on are solved by
+all sections at once cost more than the kernel itself); the kernel zeroes a
+section's rows in the thread that fills them, and the work arrays and the one-way
+state come from a per-thread arena (:class:`_Arena`) that hands the same memory out
+again at the next call, so that an optimiser's thousands of evaluations do not fault
+it in afresh each time. With a :class:`~.layout.MirroredHalf` own set (a twin of
+symmetric sections) the own-hull part is computed on the port half and expanded
+(:func:`~.numba_wave.expand_mirrored`), or for the one-way scheme solved in its
+symmetric and antisymmetric halves (:mod:`.numba_one_way`). Systems LAPACK fails on are solved by
 :func:`~.backends.solve_systems`. Importing this module needs numba (extra
 ``hullblend[fast]``).
 """

@@ -9,17 +9,26 @@ Two passes over the sections of a frequency chunk, in parallel over sections:
 
 1. :func:`factor_own`: the own-hull matrix G_AA (the kernel's wave part plus the
    closed-form parts), its LU factors (partial pivoting, kept), the S0 solve, the
-   S0 potentials and far-field amplitudes, and the potential matrix of the own set
-   (kept for pass 2); at the columns where S2 is also wanted, a copy of G_AA.
-2. :func:`solve_twin_wave`: the twin block G_AB of the same section (wave part plus
-   closed form), the right-hand side r - G_AB sigma_B, the back-substitution with the
-   kept LU factors (O(N^2), no second factorisation), the S3 potentials
-   (own set times sigma_A plus the twin block times sigma_B); and at the S2
-   columns the two-way system G_AA + eps G_AB by LAPACK (Lee, Jones & Bedel 1971).
+   S0 potentials, far-field factors and amplitudes, and the potential matrix of the
+   own set (kept for pass 2); at the columns where S2 is also wanted, the full G_AA.
+2. :func:`solve_twin_wave`: the right-hand side r - G_AB sigma_B with the twin block
+   G_AB of the same section (wave part plus closed form, applied as it is formed), the
+   back-substitution with the kept factors (O(N^2), no second factorisation), the S3
+   potentials (own set times sigma_A plus the twin block times sigma_B); and at the S2
+   columns the two-way system G_AA + eps G_AB (Lee, Jones & Bedel 1971), factorised whole.
 
-The LU is written here (LAPACK's factors are not reachable from numba): Doolittle
-with partial pivoting on |re| + |im|, row-major. A zero pivot marks the system failed
-(sources zero, flagged). Importing this module needs numba (extra ``hullblend[fast]``).
+A symmetric section's own system splits in two. With A the port half's own influences
+and B those of its mirror image in y = 0, G_AA is [[A, B], [B, A]] over (port, starboard)
+panels, so a vector's symmetric part s = (x_port + x_stbd) / 2 and antisymmetric part
+a = (x_port - x_stbd) / 2 solve (A + B) s = r_s and (A - B) a = r_a: two factorisations
+of half the size, a quarter of the work of one, and half the memory kept (the own
+potential matrix is split the same way). S3's right-hand side has both parts whatever
+the mode, so both halves are kept. An asymmetric section (an effective hull's) goes whole.
+
+The LU is written here (numba reaches LAPACK through ``np.linalg.solve`` only, which does
+not return its factors): Doolittle with partial pivoting on |re| + |im|, row-major. A zero
+pivot marks the system failed (sources zero, flagged). Importing this module needs numba
+(extra ``hullblend[fast]``).
 """
 
 from __future__ import annotations

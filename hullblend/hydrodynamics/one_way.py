@@ -25,8 +25,10 @@ not feed back into B.
 
 Cost (:func:`~.coefficients.one_way_coefficients`; compiled in :mod:`.numba_one_way`): the own
 system G_AA of every (section, frequency) is built and factorised once (it serves S0 and the
-second solve), the twin block G_AB is the one S2 builds, and the second solve is a
-back-substitution with the same factors: S3 costs about what S2 costs, and S0 comes with it.
+second solve; a symmetric section's in its symmetric and antisymmetric halves, a quarter of the
+work), the twin block G_AB is the one S2 builds, and the second solve is a back-substitution
+with the same factors: S3 costs no more than S2 (measured 0.96x on the benchmark's catamaran),
+and S0 comes with it.
 """
 
 from __future__ import annotations
