@@ -321,14 +321,41 @@ def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave
         pb1 = np.empty((nb, 1), np.complex128)
         dab = np.empty((N, N), np.complex128)
         ff1 = np.empty(N, np.complex128)
-        tdt = np.empty((F, N * N), np.complex128)  # frequency-major copies of the twin's wave parts
-        tpt = np.empty((F, nb * N), np.complex128)
-        for p in range(N * N):
-            for f in range(F):
-                tdt[f, p] = td[s_, p, f]
-        for p in range(nb * N):
-            for f in range(F):
-                tpt[f, p] = tp[s_, p, f] + rank_phi[s_, p]
+        sb = np.zeros((N, K, F), np.complex128)  # sigma_B scaled by c, frequency-minor (zero where not solved)
+        rb = np.empty((N, K, F), np.complex128)  # r - G_AB sigma_B
+        pt = np.zeros((nb, K, F), np.complex128)  # the twin block's potential of sigma_B
+        tn = np.empty(F)
+        for f in range(F):
+            tn[f] = 2.0 * nu[s_, f]
+            if not (wave[s_, f] and not failed0[s_, f]):
+                continue
+            ff0 = ffs[s_, f]
+            for k in range(K):  # c: the wave of sigma_B towards A is the origin's (target)
+                have = 0j
+                size = 0.0
+                for j in range(N):
+                    have += sigma_b[s_, f, k, j] * ff0[j]
+                    size += _mod(sigma_b[s_, f, k, j]) * _mod(ff0[j])
+                c = target[s_, f, k] / have if _mod(have) > 1e-6 * size else 1.0 + 0j
+                for j in range(N):
+                    sb[j, k, f] = c * sigma_b[s_, f, k, j]
+        for i in range(N):  # r - G_AB sigma_B and the twin's potential, all frequencies at once (contiguous)
+            for k in range(K):
+                for f in range(F):
+                    rb[i, k, f] = rhs[s_, i, k]
+            for j in range(N):
+                q = i * N + j
+                g0, g1 = rank_dn[s_, q], fnz_img[s_, q]
+                row = td[s_, q]
+                for k in range(K):
+                    for f in range(F):
+                        rb[i, k, f] -= (row[f] + (g0 + tn[f] * g1)) * sb[j, k, f]
+                if i < nb:
+                    h0 = rank_phi[s_, q]
+                    row = tp[s_, q]
+                    for k in range(K):
+                        for f in range(F):
+                            pt[i, k, f] += (row[f] + h0) * sb[j, k, f]
         for f in range(F):
             if not wave[s_, f]:  # no twin wave here: S3 is S0
                 src3[s_, f] = src0[s_, f]
@@ -336,32 +363,12 @@ def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave
                 far3[s_, f] = far0[s_, f]
                 est3[s_, f] = est0[s_, f]
                 fail3[s_, f] = failed0[s_, f]
-                if keep[f] < 0:
-                    continue
-            tn = 2.0 * nu[s_, f]
-            row = tdt[f]
-            ff0 = ffs[s_, f]
-            if wave[s_, f] and failed0[s_, f]:
+            elif failed0[s_, f]:
                 fail3[s_, f] = True
-            elif wave[s_, f]:
-                for k in range(K):  # c: the wave of sigma_B towards A is the origin's (target)
-                    have = 0j
-                    size = 0.0
-                    for j in range(N):
-                        have += sigma_b[s_, f, k, j] * ff0[j]
-                        size += _mod(sigma_b[s_, f, k, j]) * _mod(ff0[j])
-                    if _mod(have) > 1e-6 * size:
-                        c = target[s_, f, k] / have
-                        for j in range(N):
-                            sigma_b[s_, f, k, j] *= c
-                for i in range(N):  # r - G_AB sigma_B, G_AB = wave part + closed form
+            else:
+                for i in range(N):
                     for k in range(K):
-                        b[i, k] = rhs[s_, i, k]
-                    for j in range(N):
-                        p = i * N + j
-                        g = row[p] + (rank_dn[s_, p] + tn * fnz_img[s_, p])
-                        for k in range(K):
-                            b[i, k] -= g * sigma_b[s_, f, k, j]
+                        b[i, k] = rb[i, k, f]
                 bn = _norm1(b, N, K)
                 _split(b, port, stbd, y)
                 for blk in range(nblk):
@@ -373,19 +380,16 @@ def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave
                     for j in range(N):
                         src3[s_, f, k, j] = b[j, k]
                     for i in range(nb):  # own set times sigma_A plus the twin block times sigma_B
-                        acc = pb[i, k]
-                        for j in range(N):
-                            acc += tpt[f, i * N + j] * sigma_b[s_, f, k, j]
-                        pot3[s_, f, k, i] = acc
-                    far3[s_, f, k, 0], far3[s_, f, k, 1] = far_amplitudes(ff0, b, k)
+                        pot3[s_, f, k, i] = pb[i, k] + pt[i, k, f]
+                    far3[s_, f, k, 0], far3[s_, f, k, 1] = far_amplitudes(ffs[s_, f], b, k)
             f2 = keep[f]
             if f2 < 0:
                 continue
-            for i in range(N):
+            for i in range(N):  # S2: G_AA + eps G_AB, one system per mode (eps of the mode)
                 for j in range(N):
-                    p = i * N + j
-                    dab[i, j] = row[p] + (rank_dn[s_, p] + tn * fnz_img[s_, p])
-            for k in range(K):  # S2: G_AA + eps G_AB, one system per mode (eps of the mode)
+                    q = i * N + j
+                    dab[i, j] = td[s_, q, f] + (rank_dn[s_, q] + tn[f] * fnz_img[s_, q])
+            for k in range(K):
                 e = eps[k]
                 a2 = a_keep[s_, f2] + e * dab
                 an = _norm1(a2, N, N)
@@ -405,7 +409,8 @@ def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave
                 for i in range(nb):
                     acc = pb1[i, 0]
                     for j in range(N):
-                        acc += e * tpt[f, i * N + j] * r[j, 0]
+                        q = i * N + j
+                        acc += e * (tp[s_, q, f] + rank_phi[s_, q]) * r[j, 0]
                     pot2[s_, f2, k, i] = acc
                 far_factors(s_, f, nu, ffy0, ffy1, e, ffz, ffw, ng, ff1)  # own + eps mirror set
                 far2[s_, f2, k, 0], far2[s_, f2, k, 1] = far_amplitudes(ff1, r, 0)
@@ -422,8 +427,8 @@ def solve_twin_wave(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target
     rank_phi : ndarray, shape (b, nb * N); rank_dn, fnz_img : (b, N * N)
         The mirror set's closed-form parts: Rankine potential, its normal derivative, nz times the image's.
     sigma_b : ndarray, complex, shape (b, F, K, N)
-        The twin's strengths eps sigma_S0 of the origin section on the mirror set's panels (scaled here, in
-        place, by the factor that gives their wave towards A the value ``target``).
+        The twin's strengths eps sigma_S0 of the origin section on the mirror set's panels (scaled here by
+        the factor that gives their wave towards A the value ``target``).
     target : ndarray, complex, shape (b, F, K)
         That wave but for the factor e^{-i nu S} (:func:`hullblend.hydrodynamics.backend_numpy.wave_factor`).
     wave : ndarray of bool, shape (b, F)
