@@ -2,7 +2,7 @@
 
 ``auto`` blends S2, S3 and S0 per frequency and section by where the waves go
 (:mod:`hullblend.interaction`; van 't Veer & Siregar 1995 §§2.2, 6). Its limits: S2 at zero speed
-(to round-off), S0 at wide spacing (within 1 % of the peak RAOs at S/L 10, approached monotonically),
+(to round-off), S0 at wide spacing (within 1 % of the peak RAOs at S/L 10, approached monotonically from S/L 1),
 no unflagged jump of a response between two nearly equal spacings; study files accept the schemes and
 refuse an unknown one at load time.
 """
@@ -42,19 +42,24 @@ def test_auto_is_2d_at_zero_speed(wigley):
 
 @pytest.mark.parametrize("fn", [0.2, 0.3, 0.5])
 def test_auto_tends_to_none_at_wide_spacing(wigley, fn):
-    """Fn >= 0.2: the peak heave and pitch RAOs of auto are within 1 % of none's at S/L 10, and within 5 %
-    from S/L 2 on (S/L 0.5, 1, 2, 5, 10, measured at Fn 0.2 with the one-way wave taken at its origin's
-    pitch lever: heave 78.6, 27.3, 1.5, 3e-4, 0 %; pitch 27.8, 81.4, 3.8, 0, 0 %; the approach need not be
-    monotonic, the interference of the twin's wave oscillates with the spacing). 2d does not: its peaks stay
-    off none's at S/L 10 (issue 11: 1.79 against 1.64)."""
+    """Fn >= 0.2: auto's peak heave and pitch RAOs approach none's monotonically from S/L 1 on (the deviation
+    never grows from one spacing to the next wider one), within 5 % from S/L 2 and 1 % at S/L 10.
+
+    Measured at Fn 0.2 (heave / pitch deviation, %): S/L 1: 27.3 / 81.4, 1.25: 7.4 / 45.9, 1.5: 4.0 / 20.7,
+    2: 1.5 / 3.8, 3: 0.07 / 0, 5 and 10: 0 / 0; at Fn 0.3 and 0.5 zero from S/L 1. Closer than S/L 1 the
+    deviation is not monotonic: the twin's wave interferes with the section's own as the crossing phase
+    nu S turns (Fn 0.2: 67 / 50 % at S/L 0.3, 79 / 28 % at 0.5, 27 / 69 % at 0.75). 2d does not approach
+    none: its peaks stay off none's at S/L 10 (issue 11: 1.79 against 1.64)."""
     ref = seakeeping(wigley, fn, s_over_l=10.0, interaction="none", **FAST)
+    spacings = (1.0, 1.25, 1.5, 2.0, 3.0, 5.0, 10.0)
     dev = []
-    for sl in (0.5, 1.0, 2.0, 5.0, 10.0):
+    for sl in spacings:
         r = seakeeping(wigley, fn, s_over_l=sl, interaction="auto", **FAST)
         dev.append((abs(r.heave_rao.max() / ref.heave_rao.max() - 1), abs(r.pitch_rao.max() / ref.pitch_rao.max() - 1)))
     dev = np.array(dev)
+    assert np.all(np.diff(dev, axis=0) <= 1e-9), dev  # monotonic approach
     assert np.all(dev[-1] < 0.01), dev
-    assert np.all(dev[2:] < 0.05), dev
+    assert np.all(dev[spacings.index(2.0):] < 0.05), dev
 
 
 @pytest.mark.parametrize("fn", [0.2, 0.5])
