@@ -233,3 +233,28 @@ def test_numba_one_way_is_the_dense_solve(asymmetric):
             scale = np.abs(a[key]).max()
             assert np.abs(a[key] - b[key]).max() < 1e-9 * scale, key
         assert np.array_equal(a.flagged, b.flagged)
+
+
+@pytest.mark.skipif(len(BACKENDS) < 2, reason="the numba backend is not installed")
+def test_zero_thickness_keel_fin():
+    """Symmetric sections with a zero-thickness keel fin (two panels in the plane of symmetry, each its own
+    mirror image) on the numba backend, which solves their own systems in symmetric and antisymmetric halves.
+
+    The fin's antisymmetric unknown cancels against its mirror (a singular half: before, every frequency of
+    such a section failed and a default-study design with one was refused); a source method cannot meet its
+    antisymmetric condition, and in heave nothing crosses the plane of symmetry. So the fin adds nothing: S0
+    and S3 (section 1's twin wave from section 0) equal those of the same sections without the fin to 1e-9
+    of the largest value (round-off), and no frequency is flagged."""
+    y, z = semicircle(1.0, 8)
+    keel = y.size // 2
+    yf = np.concatenate([y[:keel + 1], [0.0], y[keel:]])
+    zf = np.concatenate([z[:keel + 1], [-1.2], z[keel:]])
+    om = np.linspace(0.6, 3.5, 6)
+    si = np.stack([np.full(6, np.nan), np.zeros(6)])
+    kw = dict(separation=3.0, modes=("heave",), source_index=si, lid=False, backend="numba")
+    plain = one_way_coefficients(np.stack([y, 0.9 * y]), np.stack([z, 0.8 * z]), om, **kw)
+    fin = one_way_coefficients(np.stack([yf, 0.9 * yf]), np.stack([zf, 0.8 * zf]), om, **kw)
+    for a, b in zip(plain, fin):
+        for key in ("added_mass", "damping"):
+            assert np.abs(a[key] - b[key]).max() < 1e-9 * np.abs(a[key]).max(), key
+        assert not b.flagged.any()

@@ -270,10 +270,15 @@ class NumbaBackend:
             closed = tuple(np.stack(parts, axis=1) for parts in
                            zip(self._closed_form(half, (1.0, 1.0)), self._closed_form(half, (1.0, -1.0))))
             blocks = (*half_panels(lay.nb, lay.nl), np.ascontiguousarray(own.flat), np.ascontiguousarray(own.same))
+            # panels in the plane of symmetry (a zero-thickness keel fin): they coincide with their mirror images
+            size = np.abs(lay.field_y).max(axis=1, keepdims=True)
+            void = np.abs(half.field_y) <= TOL.hydrodynamics.coincident * size
+            void[:, half.nb:] = False
         else:
             n, nbh, nblk = N, nbs, 1
             closed = tuple(part[:, None] for part in self._closed_form(lay, (1.0,)))
             blocks = (np.arange(N), np.arange(N), np.zeros(0, np.intp), np.zeros(0, bool))
+            void = np.zeros((S, N), bool)
         buffer, (lu, pmat, a_keep, ff) = _ARENA.take([(S, F, nblk, n, n), (S, F, nblk, nbh, n),
                                                       (S, max(n_keep, 1), N, N), (S, F, N)])
         state = {"buffer": buffer, "lu": lu, "piv": np.zeros((S, F, nblk, n), np.intp), "pmat": pmat,
@@ -297,11 +302,12 @@ class NumbaBackend:
                 tp, td = (work.out[0][:b],) * 2, (work.out[1][:b],) * 2
             numba_one_way.factor_own(tp, td, tuple(x[lo:hi] for x in closed), nu[lo:hi], b_all[lo:hi],
                                      lay.ff_y[0][lo:hi], lay.ff_z[lo:hi], lay.ff_w[lo:hi], lay.ng, keep, blocks,
-                                     state, lo)
+                                     void[lo:hi], state, lo)
         work.release()
         state["rhs"] = b_all
         state["keep"] = np.asarray(keep, np.intp)
         state["blocks"] = blocks[:2]
+        state["void"] = void
         return Solution(state["sources"], state["potential"], state["far"], self._bad(state)), state
 
     @staticmethod
@@ -354,8 +360,8 @@ class NumbaBackend:
             numba_one_way.solve_twin_wave(
                 work.out[0][: hi - lo], work.out[1][: hi - lo], rank_phi[lo:hi], rank_dn[lo:hi], fnz_img[lo:hi],
                 nu[lo:hi], state["rhs"][lo:hi], sigma_b[lo:hi], target[lo:hi], wave[lo:hi], eps, lay.ff_y[0][lo:hi],
-                lay.ff_y[1][lo:hi], lay.ff_z[lo:hi], lay.ff_w[lo:hi], lay.ng, state["keep"], state["blocks"], state,
-                out3, out2, lo)
+                lay.ff_y[1][lo:hi], lay.ff_z[lo:hi], lay.ff_w[lo:hi], lay.ng, state["keep"], state["blocks"],
+                state["void"][lo:hi], state, out3, out2, lo)
         work.release()
         _ARENA.give(state.pop("buffer"))  # the state's factors are used up
         sol3 = Solution(out3["sources"], out3["potential"], out3["far"], self._bad(out3))

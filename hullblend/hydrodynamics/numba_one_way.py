@@ -122,9 +122,10 @@ def _norm1(x, n, K):
 
 
 @numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
-def _split(x, port, stbd, y):
+def _split(x, port, stbd, y, void):
     """Full vectors x (N, K) into the blocks y (n_blocks, n, K): y[0] = x (one block), or the symmetric and
-    antisymmetric parts y[0] = (x_port + x_stbd) / 2, y[1] = (x_port - x_stbd) / 2 over the port half."""
+    antisymmetric parts y[0] = (x_port + x_stbd) / 2, y[1] = (x_port - x_stbd) / 2 over the port half
+    (zero at the ``void`` panels, :func:`_void_rows`)."""
     for h in range(y.shape[1]):
         for k in range(y.shape[2]):
             p = x[port[h], k]
@@ -133,7 +134,29 @@ def _split(x, port, stbd, y):
             else:
                 q = x[stbd[h], k]
                 y[0, h, k] = 0.5 * (p + q)
-                y[1, h, k] = 0.5 * (p - q)
+                y[1, h, k] = 0.0 if void[h] else 0.5 * (p - q)
+
+
+@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
+def _void_rows(m, void):
+    """The two blocks m (2, n, n) at the ``void`` panels: those in the plane of symmetry (a zero-thickness
+    keel fin), each its own mirror image.
+
+    Such a panel's source and its mirror's coincide, so only their sum acts: the antisymmetric unknown is
+    zero and its row, which no source can meet (the mean normal velocity on a zero-thickness plate), is
+    dropped (identity row and column of A - B). The mirror's influence on the panel's own collocation
+    point lies on the sheet, where the normal derivative jumps; taken from the fluid side it equals the
+    panel's own (B_hh = A_hh; which side the log integral's branch picks depends on the sign of a zero),
+    so the symmetric block's diagonal there is 2 A_hh = (A + B)_hh + (A - B)_hh.
+    """
+    n = m.shape[1]
+    for h in range(n):
+        if void[h]:
+            m[0, h, h] += m[1, h, h]
+            for j in range(n):
+                m[1, h, j] = 0.0
+                m[1, j, h] = 0.0
+            m[1, h, h] = 1.0
 
 
 @numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
@@ -195,7 +218,7 @@ def _expand(m, flat, same, out):
 
 @numba.njit(cache=True, parallel=True, fastmath=_FAST_FINITE)
 def _factor_all(tpa, tda, tpb, tdb, cf_phi, cf_dn, cf_img, nu, rhs, ffy, ffz, ffw, ng, keep, port, stbd, flat, same,
-                lu, piv, pmat, a_keep, anorm, ffs, sources, potential, far, est, failed):
+                void, lu, piv, pmat, a_keep, anorm, ffs, sources, potential, far, est, failed):
     S, F = nu.shape
     N = rhs.shape[1]
     K = rhs.shape[2]
@@ -230,6 +253,8 @@ def _factor_all(tpa, tda, tpb, tdb, cf_phi, cf_dn, cf_img, nu, rhs, ffy, ffz, ff
                 _expand(m, flat, same, a_keep[s_, keep[f]])
             an = _norm1_blocks(m)
             anorm[s_, f] = an
+            if nblk == 2:
+                _void_rows(m, void[s_])
             for i in range(N):
                 for k in range(K):
                     b[i, k] = rhs[s_, i, k]
@@ -240,7 +265,7 @@ def _factor_all(tpa, tda, tpb, tdb, cf_phi, cf_dn, cf_img, nu, rhs, ffy, ffz, ff
             if not ok:
                 failed[s_, f] = True
                 continue
-            _split(b, port, stbd, y)
+            _split(b, port, stbd, y, void[s_])
             for blk in range(nblk):
                 lu_solve(m[blk], piv[s_, f, blk], y[blk])
             _join(y, port, stbd, b)
@@ -256,7 +281,7 @@ def _factor_all(tpa, tda, tpb, tdb, cf_phi, cf_dn, cf_img, nu, rhs, ffy, ffz, ff
                 far[s_, f, k, 0], far[s_, f, k, 1] = far_amplitudes(ffs[s_, f], b, k)
 
 
-def factor_own(tp, td, closed, nu, rhs, ff_y, ff_z, ff_w, ng, keep, blocks, state, lo):
+def factor_own(tp, td, closed, nu, rhs, ff_y, ff_z, ff_w, ng, keep, blocks, void, state, lo):
     """Pass 1 on the sections lo:lo + b of a chunk: factorise the own-hull systems, solve S0 (see the module docstring).
 
     The own system goes in one block (G_AA itself) or, for a symmetric section, in its symmetric and
@@ -283,6 +308,8 @@ def factor_own(tp, td, closed, nu, rhs, ff_y, ff_z, ff_w, ng, keep, blocks, stat
     blocks : tuple of ndarray
         ``port``, ``stbd`` (n,): the full panels of each block row (:func:`~.layout.half_panels`; one
         block: arange(N)), ``flat``, ``same`` of :class:`~.layout.MirroredHalf` (empty for one block).
+    void : ndarray of bool, shape (b, n)
+        Port-half panels in the plane of symmetry (their antisymmetric unknown is zero, :func:`_void_rows`).
     state : dict
         Chunk arrays (section axis over the whole chunk): ``lu`` (S, F, n_blocks, n, n), ``piv``
         (S, F, n_blocks, n), ``pmat`` (S, F, n_blocks, nb_h, n), ``a_keep`` (S, F2, N, N), ``anorm`` (S, F),
@@ -295,15 +322,15 @@ def factor_own(tp, td, closed, nu, rhs, ff_y, ff_z, ff_w, ng, keep, blocks, stat
     sl = slice(lo, lo + b)
     c = np.ascontiguousarray
     _factor_all(tp[0], td[0], tp[1], td[1], *(c(x) for x in closed), c(nu, dtype=float), c(rhs, dtype=complex),
-                c(ff_y), c(ff_z), c(ff_w), int(ng), c(keep, dtype=np.intp), *blocks,
+                c(ff_y), c(ff_z), c(ff_w), int(ng), c(keep, dtype=np.intp), *blocks, c(void, dtype=np.bool_),
                 *(state[k][sl] for k in ("lu", "piv", "pmat", "a_keep", "anorm", "ff", "sources", "potential", "far",
                                          "est", "failed")))
 
 
 @numba.njit(cache=True, parallel=True, fastmath=_FAST_FINITE)
 def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave, eps, ffy0, ffy1, ffz, ffw, ng, keep,
-              port, stbd, lu, piv, pmat, a_keep, anorm, ffs, failed0, src0, pot0, far0, est0, src3, pot3, far3, est3,
-              fail3, src2, pot2, far2, est2, fail2):
+              port, stbd, void, lu, piv, pmat, a_keep, anorm, ffs, failed0, src0, pot0, far0, est0, src3, pot3, far3,
+              est3, fail3, src2, pot2, far2, est2, fail2):
     S, F = nu.shape
     N = rhs.shape[1]
     K = rhs.shape[2]
@@ -325,6 +352,7 @@ def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave
         rb = np.empty((N, K, F), np.complex128)  # r - G_AB sigma_B
         pt = np.zeros((nb, K, F), np.complex128)  # the twin block's potential of sigma_B
         tn = np.empty(F)
+        exact = np.zeros(n, np.bool_)
         for f in range(F):
             tn[f] = 2.0 * nu[s_, f]
             if not (wave[s_, f] and not failed0[s_, f]):
@@ -370,7 +398,7 @@ def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave
                     for k in range(K):
                         b[i, k] = rb[i, k, f]
                 bn = _norm1(b, N, K)
-                _split(b, port, stbd, y)
+                _split(b, port, stbd, y, void[s_])
                 for blk in range(nblk):
                     lu_solve(lu[s_, f, blk], piv[s_, f, blk], y[blk])
                 _join(y, port, stbd, b)
@@ -402,7 +430,7 @@ def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave
                     continue
                 lu_solve(a2, p2, r)
                 est2[s_, f2] = max(est2[s_, f2], an * _norm1(r, N, 1) / (bn if bn > 0 else 1.0))
-                _split(r, port, stbd, y1)
+                _split(r, port, stbd, y1, exact)  # the potential of the solved r: no void
                 _own_potential(pmat[s_, f], y1, port, stbd, v1, pb1)
                 for j in range(N):
                     src2[s_, f2, k, j] = r[j, 0]
@@ -417,7 +445,7 @@ def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave
 
 
 def solve_twin_wave(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave, eps, ff_y0, ff_y1, ff_z, ff_w, ng,
-                    keep, blocks, state, out3, out2, lo):
+                    keep, blocks, void, state, out3, out2, lo):
     """Pass 2 on the sections lo:lo + b of a chunk: S3 by back-substitution, S2 at the kept columns.
 
     Parameters
@@ -437,7 +465,7 @@ def solve_twin_wave(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target
         Twin symmetry of each mode.
     ff_y0, ff_y1 : ndarray, shape (b, N * ng)
         Far-field Gauss points of the own and the mirror set.
-    keep, blocks, state
+    keep, blocks, void, state
         As :func:`factor_own` (``blocks``: ``port``, ``stbd``; ``state``: its pass-1 arrays).
     out3, out2 : dict
         ``sources``, ``potential``, ``far``, ``est``, ``failed`` of S3 (chunk shape) and of S2 at the kept columns.
@@ -447,7 +475,7 @@ def solve_twin_wave(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target
     c = np.ascontiguousarray
     _twin_all(tp, td, c(rank_phi), c(rank_dn), c(fnz_img), c(nu, dtype=float), c(rhs, dtype=complex),
               c(sigma_b, dtype=complex), c(target, dtype=complex), c(wave, dtype=np.bool_), c(eps, dtype=float),
-              c(ff_y0), c(ff_y1), c(ff_z), c(ff_w), int(ng), c(keep, dtype=np.intp), *blocks,
+              c(ff_y0), c(ff_y1), c(ff_z), c(ff_w), int(ng), c(keep, dtype=np.intp), *blocks, c(void, dtype=np.bool_),
               *(state[k][sl] for k in ("lu", "piv", "pmat", "a_keep", "anorm", "ff", "failed", "sources", "potential",
                                        "far", "est")),
               *(out3[k][sl] for k in ("sources", "potential", "far", "est", "failed")),
