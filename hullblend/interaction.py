@@ -171,9 +171,11 @@ Only the first interaction wave is kept (§2.1), so A's response never feeds bac
 
 *Cost.* :math:`G_{AA}` (from the port half when the section is symmetric) and :math:`G_{AB}`
 are the two blocks S2 evaluates, and S3 factorises :math:`G_{AA}` once for S0 and S3 (a
-back-substitution for the second): ``auto`` costs 1.3-1.4 times ``2d`` on the seakeeping
-benchmark (``benchmarks/bench_seakeeping.py``), the difference being the kept factors and
-potential matrices and the hand-written LU (LAPACK's factors are not reachable from numba).
+back-substitution for the second). A symmetric section's :math:`G_{AA} = [[A, B], [B, A]]`
+over its port and starboard halves is factorised as :math:`A + B` and :math:`A - B`, two
+systems of half the size (a quarter of the work of one). ``auto`` then costs about what
+``2d`` costs on the seakeeping benchmark (``benchmarks/bench_seakeeping.py``: 0.9-1.1 times
+in the same run; 1.3-1.5 times with the whole :math:`G_{AA}` factorised).
 
 *Pitch.* The one-way term at x_j is driven by the motion of the origin section x_i: under
 pitch its amplitude is :math:`-x_i\eta_5`, not :math:`-x_j\eta_5`. Strip integrals that form

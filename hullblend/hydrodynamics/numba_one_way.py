@@ -109,7 +109,7 @@ def lu_solve(a: np.ndarray, piv: np.ndarray, b: np.ndarray) -> None:
             b[i, c] = acc / a[i, i]
 
 
-@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
+@numba.njit(cache=True, fastmath=_FAST_FINITE)
 def _norm1(x, n, K):
     """Largest column 1-norm of x[:n, :K]."""
     out = 0.0
@@ -121,7 +121,7 @@ def _norm1(x, n, K):
     return out
 
 
-@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
+@numba.njit(cache=True, fastmath=_FAST_FINITE)
 def _split(x, port, stbd, y, void):
     """Full vectors x (N, K) into the blocks y (n_blocks, n, K): y[0] = x (one block), or the symmetric and
     antisymmetric parts y[0] = (x_port + x_stbd) / 2, y[1] = (x_port - x_stbd) / 2 over the port half
@@ -137,7 +137,7 @@ def _split(x, port, stbd, y, void):
                 y[1, h, k] = 0.0 if void[h] else 0.5 * (p - q)
 
 
-@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
+@numba.njit(cache=True, fastmath=_FAST_FINITE)
 def _void_rows(m, void):
     """The two blocks m (2, n, n) at the ``void`` panels: those in the plane of symmetry (a zero-thickness
     keel fin), each its own mirror image.
@@ -159,7 +159,7 @@ def _void_rows(m, void):
             m[1, h, h] = 1.0
 
 
-@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
+@numba.njit(cache=True, fastmath=_FAST_FINITE)
 def _join(y, port, stbd, x):
     """The inverse of :func:`_split`: x_port = y[0] + y[1], x_stbd = y[0] - y[1] (one block: x = y[0])."""
     for h in range(y.shape[1]):
@@ -171,7 +171,7 @@ def _join(y, port, stbd, x):
                 x[stbd[h], k] = y[0, h, k] - y[1, h, k]
 
 
-@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
+@numba.njit(cache=True, fastmath=_FAST_FINITE)
 def _own_potential(pm, y, port, stbd, v, out):
     """Body potentials out (nb, K) of the block strengths y: v[b] = pm[b] y[b] (pm (n_blocks, nb_h, n)), joined."""
     for blk in range(pm.shape[0]):
@@ -184,7 +184,7 @@ def _own_potential(pm, y, port, stbd, v, out):
     _join(v, port, stbd, out)
 
 
-@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
+@numba.njit(cache=True, fastmath=_FAST_FINITE)
 def _norm1_blocks(m):
     """Largest column 1-norm of the full matrix of the blocks m (n_blocks, n, n): the matrix itself, or
     [[A, B], [B, A]] over the two halves with m[0] = A + B, m[1] = A - B."""
@@ -200,7 +200,7 @@ def _norm1_blocks(m):
     return out
 
 
-@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
+@numba.njit(cache=True, fastmath=_FAST_FINITE)
 def _expand(m, flat, same, out):
     """The full (N, N) matrix of the blocks m (:func:`_norm1_blocks`) into out; ``flat``, ``same`` as
     :class:`~.layout.MirroredHalf` (A[h(i), h(j)] on the same side, B[h(i), h(j)] across)."""
@@ -216,69 +216,77 @@ def _expand(m, flat, same, out):
         out[p // N, p % N] = 0.5 * (a0 + a1) if same[p] else 0.5 * (a0 - a1)
 
 
-@numba.njit(cache=True, parallel=True, fastmath=_FAST_FINITE)
-def _factor_all(tpa, tda, tpb, tdb, cf_phi, cf_dn, cf_img, nu, rhs, ffy, ffz, ffw, ng, keep, port, stbd, flat, same,
+@numba.njit(cache=True, fastmath=_FAST_FINITE)
+def _factor_section(s_, tpa, tda, tpb, tdb, cf_phi, cf_dn, cf_img, nu, rhs, ffy, ffz, ffw, ng, keep, port, stbd, flat, same,
                 void, lu, piv, pmat, a_keep, anorm, ffs, sources, potential, far, est, failed):
+    """Pass 1 of section s_ (:func:`factor_own`)."""
     S, F = nu.shape
     N = rhs.shape[1]
     K = rhs.shape[2]
     nblk, n = lu.shape[2], lu.shape[3]
     nbh = pmat.shape[3]
     nb = potential.shape[3]
-    for s_ in numba.prange(S):
-        b = np.empty((N, K), np.complex128)
-        y = np.empty((nblk, n, K), np.complex128)
-        v = np.empty((nblk, nbh, K), np.complex128)
-        pb = np.empty((nb, K), np.complex128)
-        tdt = np.empty((nblk, F, n * n), np.complex128)  # the blocks' wave parts frequency-major
+    b = np.empty((N, K), np.complex128)
+    y = np.empty((nblk, n, K), np.complex128)
+    v = np.empty((nblk, nbh, K), np.complex128)
+    pb = np.empty((nb, K), np.complex128)
+    tdt = np.empty((nblk, F, n * n), np.complex128)  # the blocks' wave parts frequency-major
+    for blk in range(nblk):
+        sg = 1.0 if blk == 0 else -1.0
+        for p in range(n * n):
+            for f in range(F):
+                tdt[blk, f, p] = tda[s_, p, f] + sg * tdb[s_, p, f] if nblk == 2 else tda[s_, p, f]
+        for p in range(nbh * n):
+            for f in range(F):
+                w = tpa[s_, p, f] + sg * tpb[s_, p, f] if nblk == 2 else tpa[s_, p, f]
+                pmat[s_, f, blk, p // n, p % n] = w + cf_phi[s_, blk, p]
+    for f in range(F):
+        tn = 2.0 * nu[s_, f]
+        m = lu[s_, f]
         for blk in range(nblk):
-            sg = 1.0 if blk == 0 else -1.0
-            for p in range(n * n):
-                for f in range(F):
-                    tdt[blk, f, p] = tda[s_, p, f] + sg * tdb[s_, p, f] if nblk == 2 else tda[s_, p, f]
-            for p in range(nbh * n):
-                for f in range(F):
-                    w = tpa[s_, p, f] + sg * tpb[s_, p, f] if nblk == 2 else tpa[s_, p, f]
-                    pmat[s_, f, blk, p // n, p % n] = w + cf_phi[s_, blk, p]
-        for f in range(F):
-            tn = 2.0 * nu[s_, f]
-            m = lu[s_, f]
-            for blk in range(nblk):
-                row = tdt[blk, f]
-                for i in range(n):
-                    for j in range(n):
-                        p = i * n + j
-                        m[blk, i, j] = row[p] + (cf_dn[s_, blk, p] + tn * cf_img[s_, blk, p])
-            if keep[f] >= 0:
-                _expand(m, flat, same, a_keep[s_, keep[f]])
-            an = _norm1_blocks(m)
-            anorm[s_, f] = an
-            if nblk == 2:
-                _void_rows(m, void[s_])
-            for i in range(N):
-                for k in range(K):
-                    b[i, k] = rhs[s_, i, k]
-            bn = _norm1(b, N, K)
-            ok = True
-            for blk in range(nblk):
-                ok = ok and lu_factor(m[blk], piv[s_, f, blk])
-            if not ok:
-                failed[s_, f] = True
-                continue
-            _split(b, port, stbd, y, void[s_])
-            for blk in range(nblk):
-                lu_solve(m[blk], piv[s_, f, blk], y[blk])
-            _join(y, port, stbd, b)
-            est[s_, f] = an * _norm1(b, N, K) / (bn if bn > 0 else 1.0)
-            _own_potential(pmat[s_, f], y, port, stbd, v, pb)
+            row = tdt[blk, f]
+            for i in range(n):
+                for j in range(n):
+                    p = i * n + j
+                    m[blk, i, j] = row[p] + (cf_dn[s_, blk, p] + tn * cf_img[s_, blk, p])
+        if keep[f] >= 0:
+            _expand(m, flat, same, a_keep[s_, keep[f]])
+        an = _norm1_blocks(m)
+        anorm[s_, f] = an
+        if nblk == 2:
+            _void_rows(m, void[s_])
+        for i in range(N):
             for k in range(K):
-                for j in range(N):
-                    sources[s_, f, k, j] = b[j, k]
-                for i in range(nb):
-                    potential[s_, f, k, i] = pb[i, k]
-            far_factors(s_, f, nu, ffy, ffy, 0.0, ffz, ffw, ng, ffs[s_, f])  # kept for pass 2
-            for k in range(K):
-                far[s_, f, k, 0], far[s_, f, k, 1] = far_amplitudes(ffs[s_, f], b, k)
+                b[i, k] = rhs[s_, i, k]
+        bn = _norm1(b, N, K)
+        ok = True
+        for blk in range(nblk):
+            ok = ok and lu_factor(m[blk], piv[s_, f, blk])
+        if not ok:
+            failed[s_, f] = True
+            continue
+        _split(b, port, stbd, y, void[s_])
+        for blk in range(nblk):
+            lu_solve(m[blk], piv[s_, f, blk], y[blk])
+        _join(y, port, stbd, b)
+        est[s_, f] = an * _norm1(b, N, K) / (bn if bn > 0 else 1.0)
+        _own_potential(pmat[s_, f], y, port, stbd, v, pb)
+        for k in range(K):
+            for j in range(N):
+                sources[s_, f, k, j] = b[j, k]
+            for i in range(nb):
+                potential[s_, f, k, i] = pb[i, k]
+        far_factors(s_, f, nu, ffy, ffy, 0.0, ffz, ffw, ng, ffs[s_, f])  # kept for pass 2
+        for k in range(K):
+            far[s_, f, k, 0], far[s_, f, k, 1] = far_amplitudes(ffs[s_, f], b, k)
+
+
+@numba.njit(cache=True, parallel=True, fastmath=_FAST_FINITE)
+def _factor_all(tpa, tda, tpb, tdb, cf_phi, cf_dn, cf_img, nu, rhs, ffy, ffz, ffw, ng, keep, port, stbd, flat, same,
+                void, lu, piv, pmat, a_keep, anorm, ffs, sources, potential, far, est, failed):
+    for s_ in numba.prange(nu.shape[0]):  # one type of index: one compile
+        _factor_section(np.int64(s_), tpa, tda, tpb, tdb, cf_phi, cf_dn, cf_img, nu, rhs, ffy, ffz, ffw, ng, keep, port, stbd,
+                        flat, same, void, lu, piv, pmat, a_keep, anorm, ffs, sources, potential, far, est, failed)
 
 
 def factor_own(tp, td, closed, nu, rhs, ff_y, ff_z, ff_w, ng, keep, blocks, void, state, lo):
@@ -327,121 +335,131 @@ def factor_own(tp, td, closed, nu, rhs, ff_y, ff_z, ff_w, ng, keep, blocks, void
                                          "est", "failed")))
 
 
-@numba.njit(cache=True, parallel=True, fastmath=_FAST_FINITE)
-def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave, eps, ffy0, ffy1, ffz, ffw, ng, keep,
+@numba.njit(cache=True, fastmath=_FAST_FINITE)
+def _twin_section(s_, tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave, eps, ffy0, ffy1, ffz, ffw, ng, keep,
               port, stbd, void, lu, piv, pmat, a_keep, anorm, ffs, failed0, src0, pot0, far0, est0, src3, pot3, far3,
               est3, fail3, src2, pot2, far2, est2, fail2):
+    """Pass 2 of section s_ (:func:`solve_twin_wave`)."""
     S, F = nu.shape
     N = rhs.shape[1]
     K = rhs.shape[2]
     nblk, n = lu.shape[2], lu.shape[3]
     nbh = pmat.shape[3]
     nb = pot0.shape[3]
-    for s_ in numba.prange(S):
-        b = np.empty((N, K), np.complex128)
-        y = np.empty((nblk, n, K), np.complex128)
-        v = np.empty((nblk, nbh, K), np.complex128)
-        pb = np.empty((nb, K), np.complex128)
-        r = np.empty((N, 1), np.complex128)
-        y1 = np.empty((nblk, n, 1), np.complex128)
-        v1 = np.empty((nblk, nbh, 1), np.complex128)
-        pb1 = np.empty((nb, 1), np.complex128)
-        dab = np.empty((N, N), np.complex128)
-        ff1 = np.empty(N, np.complex128)
-        sb = np.zeros((N, K, F), np.complex128)  # sigma_B scaled by c, frequency-minor (zero where not solved)
-        rb = np.empty((N, K, F), np.complex128)  # r - G_AB sigma_B
-        pt = np.zeros((nb, K, F), np.complex128)  # the twin block's potential of sigma_B
-        tn = np.empty(F)
-        exact = np.zeros(n, np.bool_)
-        for f in range(F):
-            tn[f] = 2.0 * nu[s_, f]
-            if not (wave[s_, f] and not failed0[s_, f]):
-                continue
-            ff0 = ffs[s_, f]
-            for k in range(K):  # c: the wave of sigma_B towards A is the origin's (target)
-                have = 0j
-                size = 0.0
-                for j in range(N):
-                    have += sigma_b[s_, f, k, j] * ff0[j]
-                    size += _mod(sigma_b[s_, f, k, j]) * _mod(ff0[j])
-                c = target[s_, f, k] / have if _mod(have) > 1e-6 * size else 1.0 + 0j
-                for j in range(N):
-                    sb[j, k, f] = c * sigma_b[s_, f, k, j]
-        for i in range(N):  # r - G_AB sigma_B and the twin's potential, all frequencies at once (contiguous)
+    b = np.empty((N, K), np.complex128)
+    y = np.empty((nblk, n, K), np.complex128)
+    v = np.empty((nblk, nbh, K), np.complex128)
+    pb = np.empty((nb, K), np.complex128)
+    r = np.empty((N, 1), np.complex128)
+    y1 = np.empty((nblk, n, 1), np.complex128)
+    v1 = np.empty((nblk, nbh, 1), np.complex128)
+    pb1 = np.empty((nb, 1), np.complex128)
+    dab = np.empty((N, N), np.complex128)
+    ff1 = np.empty(N, np.complex128)
+    sb = np.zeros((N, K, F), np.complex128)  # sigma_B scaled by c, frequency-minor (zero where not solved)
+    rb = np.empty((N, K, F), np.complex128)  # r - G_AB sigma_B
+    pt = np.zeros((nb, K, F), np.complex128)  # the twin block's potential of sigma_B
+    tn = np.empty(F)
+    exact = np.zeros(n, np.bool_)
+    for f in range(F):
+        tn[f] = 2.0 * nu[s_, f]
+        if not (wave[s_, f] and not failed0[s_, f]):
+            continue
+        ff0 = ffs[s_, f]
+        for k in range(K):  # c: the wave of sigma_B towards A is the origin's (target)
+            have = 0j
+            size = 0.0
+            for j in range(N):
+                have += sigma_b[s_, f, k, j] * ff0[j]
+                size += _mod(sigma_b[s_, f, k, j]) * _mod(ff0[j])
+            c = target[s_, f, k] / have if _mod(have) > 1e-6 * size else 1.0 + 0j
+            for j in range(N):
+                sb[j, k, f] = c * sigma_b[s_, f, k, j]
+    for i in range(N):  # r - G_AB sigma_B and the twin's potential, all frequencies at once (contiguous)
+        for k in range(K):
+            for f in range(F):
+                rb[i, k, f] = rhs[s_, i, k]
+        for j in range(N):
+            q = i * N + j
+            g0, g1 = rank_dn[s_, q], fnz_img[s_, q]
+            row = td[s_, q]
             for k in range(K):
                 for f in range(F):
-                    rb[i, k, f] = rhs[s_, i, k]
-            for j in range(N):
-                q = i * N + j
-                g0, g1 = rank_dn[s_, q], fnz_img[s_, q]
-                row = td[s_, q]
+                    rb[i, k, f] -= (row[f] + (g0 + tn[f] * g1)) * sb[j, k, f]
+            if i < nb:
+                h0 = rank_phi[s_, q]
+                row = tp[s_, q]
                 for k in range(K):
                     for f in range(F):
-                        rb[i, k, f] -= (row[f] + (g0 + tn[f] * g1)) * sb[j, k, f]
-                if i < nb:
-                    h0 = rank_phi[s_, q]
-                    row = tp[s_, q]
-                    for k in range(K):
-                        for f in range(F):
-                            pt[i, k, f] += (row[f] + h0) * sb[j, k, f]
-        for f in range(F):
-            if not wave[s_, f]:  # no twin wave here: S3 is S0
-                src3[s_, f] = src0[s_, f]
-                pot3[s_, f] = pot0[s_, f]
-                far3[s_, f] = far0[s_, f]
-                est3[s_, f] = est0[s_, f]
-                fail3[s_, f] = failed0[s_, f]
-            elif failed0[s_, f]:
-                fail3[s_, f] = True
-            else:
-                for i in range(N):
-                    for k in range(K):
-                        b[i, k] = rb[i, k, f]
-                bn = _norm1(b, N, K)
-                _split(b, port, stbd, y, void[s_])
-                for blk in range(nblk):
-                    lu_solve(lu[s_, f, blk], piv[s_, f, blk], y[blk])
-                _join(y, port, stbd, b)
-                est3[s_, f] = anorm[s_, f] * _norm1(b, N, K) / (bn if bn > 0 else 1.0)
-                _own_potential(pmat[s_, f], y, port, stbd, v, pb)
+                        pt[i, k, f] += (row[f] + h0) * sb[j, k, f]
+    for f in range(F):
+        if not wave[s_, f]:  # no twin wave here: S3 is S0
+            src3[s_, f] = src0[s_, f]
+            pot3[s_, f] = pot0[s_, f]
+            far3[s_, f] = far0[s_, f]
+            est3[s_, f] = est0[s_, f]
+            fail3[s_, f] = failed0[s_, f]
+        elif failed0[s_, f]:
+            fail3[s_, f] = True
+        else:
+            for i in range(N):
                 for k in range(K):
-                    for j in range(N):
-                        src3[s_, f, k, j] = b[j, k]
-                    for i in range(nb):  # own set times sigma_A plus the twin block times sigma_B
-                        pot3[s_, f, k, i] = pb[i, k] + pt[i, k, f]
-                    far3[s_, f, k, 0], far3[s_, f, k, 1] = far_amplitudes(ffs[s_, f], b, k)
-            f2 = keep[f]
-            if f2 < 0:
+                    b[i, k] = rb[i, k, f]
+            bn = _norm1(b, N, K)
+            _split(b, port, stbd, y, void[s_])
+            for blk in range(nblk):
+                lu_solve(lu[s_, f, blk], piv[s_, f, blk], y[blk])
+            _join(y, port, stbd, b)
+            est3[s_, f] = anorm[s_, f] * _norm1(b, N, K) / (bn if bn > 0 else 1.0)
+            _own_potential(pmat[s_, f], y, port, stbd, v, pb)
+            for k in range(K):
+                for j in range(N):
+                    src3[s_, f, k, j] = b[j, k]
+                for i in range(nb):  # own set times sigma_A plus the twin block times sigma_B
+                    pot3[s_, f, k, i] = pb[i, k] + pt[i, k, f]
+                far3[s_, f, k, 0], far3[s_, f, k, 1] = far_amplitudes(ffs[s_, f], b, k)
+        f2 = keep[f]
+        if f2 < 0:
+            continue
+        for i in range(N):  # S2: G_AA + eps G_AB, one system per mode (eps of the mode)
+            for j in range(N):
+                q = i * N + j
+                dab[i, j] = td[s_, q, f] + (rank_dn[s_, q] + tn[f] * fnz_img[s_, q])
+        for k in range(K):
+            e = eps[k]
+            a2 = a_keep[s_, f2] + e * dab
+            an = _norm1(a2, N, N)
+            for i in range(N):
+                r[i, 0] = rhs[s_, i, k]
+            bn = _norm1(r, N, r.shape[1])
+            p2 = np.empty(N, np.intp)
+            if not lu_factor(a2, p2):
+                fail2[s_, f2] = True
                 continue
-            for i in range(N):  # S2: G_AA + eps G_AB, one system per mode (eps of the mode)
+            lu_solve(a2, p2, r)
+            est2[s_, f2] = max(est2[s_, f2], an * _norm1(r, N, r.shape[1]) / (bn if bn > 0 else 1.0))
+            _split(r, port, stbd, y1, exact)  # the potential of the solved r: no void
+            _own_potential(pmat[s_, f], y1, port, stbd, v1, pb1)
+            for j in range(N):
+                src2[s_, f2, k, j] = r[j, 0]
+            for i in range(nb):
+                acc = pb1[i, 0]
                 for j in range(N):
                     q = i * N + j
-                    dab[i, j] = td[s_, q, f] + (rank_dn[s_, q] + tn[f] * fnz_img[s_, q])
-            for k in range(K):
-                e = eps[k]
-                a2 = a_keep[s_, f2] + e * dab
-                an = _norm1(a2, N, N)
-                for i in range(N):
-                    r[i, 0] = rhs[s_, i, k]
-                bn = _norm1(r, N, 1)
-                p2 = np.empty(N, np.intp)
-                if not lu_factor(a2, p2):
-                    fail2[s_, f2] = True
-                    continue
-                lu_solve(a2, p2, r)
-                est2[s_, f2] = max(est2[s_, f2], an * _norm1(r, N, 1) / (bn if bn > 0 else 1.0))
-                _split(r, port, stbd, y1, exact)  # the potential of the solved r: no void
-                _own_potential(pmat[s_, f], y1, port, stbd, v1, pb1)
-                for j in range(N):
-                    src2[s_, f2, k, j] = r[j, 0]
-                for i in range(nb):
-                    acc = pb1[i, 0]
-                    for j in range(N):
-                        q = i * N + j
-                        acc += e * (tp[s_, q, f] + rank_phi[s_, q]) * r[j, 0]
-                    pot2[s_, f2, k, i] = acc
-                far_factors(s_, f, nu, ffy0, ffy1, e, ffz, ffw, ng, ff1)  # own + eps mirror set
-                far2[s_, f2, k, 0], far2[s_, f2, k, 1] = far_amplitudes(ff1, r, 0)
+                    acc += e * (tp[s_, q, f] + rank_phi[s_, q]) * r[j, 0]
+                pot2[s_, f2, k, i] = acc
+            far_factors(s_, f, nu, ffy0, ffy1, e, ffz, ffw, ng, ff1)  # own + eps mirror set
+            far2[s_, f2, k, 0], far2[s_, f2, k, 1] = far_amplitudes(ff1, r, 0)
+
+
+@numba.njit(cache=True, parallel=True, fastmath=_FAST_FINITE)
+def _twin_all(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave, eps, ffy0, ffy1, ffz, ffw, ng, keep,
+              port, stbd, void, lu, piv, pmat, a_keep, anorm, ffs, failed0, src0, pot0, far0, est0, src3, pot3, far3,
+              est3, fail3, src2, pot2, far2, est2, fail2):
+    for s_ in numba.prange(nu.shape[0]):  # one type of index: one compile
+        _twin_section(np.int64(s_), tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave, eps, ffy0, ffy1, ffz,
+                      ffw, ng, keep, port, stbd, void, lu, piv, pmat, a_keep, anorm, ffs, failed0, src0, pot0, far0,
+                      est0, src3, pot3, far3, est3, fail3, src2, pot2, far2, est2, fail2)
 
 
 def solve_twin_wave(tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, target, wave, eps, ff_y0, ff_y1, ff_z, ff_w, ng,
