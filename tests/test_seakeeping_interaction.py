@@ -216,12 +216,15 @@ def test_wigley_catamaran_schemes_vs_van_t_veer_siregar(wigley):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="issue 11: with the twin's wave driven by its origin section's motion, "
-                   "auto's heave peak at Fn 0.45, H/B 3.14 is 3.81 against S0's 2.57 (+48 %), its pitch 4.87 "
-                   "against 2.38 (S2 3.73); with the receiving section's lever it was 2.43 / 2.94")
+@pytest.mark.xfail(strict=True, reason="known model gap: with the twin's wave driven by its origin section's "
+                   "motion, auto's heave peak at Fn 0.45, H/B 3.14 is 3.81 against S0's 2.57 (+48 %), its pitch "
+                   "4.87 against 2.38 (S2 3.73); with the receiving section's lever it was 2.43 / 2.94")
 def test_wigley_fn045_auto_motions_near_s0(wigley):
     """van 't Veer & Siregar (1995), Figs 12 and 15: at Fn 0.45, H/B 3.14 S0 predicts the measured motions, so
-    auto's heave peak should lie within 6 % of S0's."""
+    auto's heave peak should lie within 6 % of S0's. It does not: the one-way wave over-predicts the motions at
+    the resonance, which the seed's conclusions say of every interaction scheme ("if interaction is taken into
+    account the motions are overpredicted around the resonance peak"). Strict: a change that closes the gap
+    shows here."""
     r = _wigley_schemes(wigley, 3.14, 0.45)
     assert abs(r["auto"].heave_rao.max() / r["none"].heave_rao.max() - 1) < 0.06
 
