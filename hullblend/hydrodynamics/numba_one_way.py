@@ -33,21 +33,12 @@ pivot marks the system failed (sources zero, flagged). Importing this module nee
 
 from __future__ import annotations
 
-import math
-
 import numba
 import numpy as np
 
-from .numba_solve import far_amplitudes, far_factors
+from .numba_solve import _FAST_FINITE, _mod, far_amplitudes, far_factors, norm1
 
 __all__ = ["factor_own", "solve_twin_wave"]
-
-_FAST_FINITE = {"nsz", "arcp", "contract", "reassoc"}  # fastmath without nnan/ninf: isfinite must keep working
-
-
-@numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
-def _mod(c: complex) -> float:
-    return math.sqrt(c.real * c.real + c.imag * c.imag)
 
 
 @numba.njit(cache=True, fastmath=_FAST_FINITE)
@@ -107,18 +98,6 @@ def lu_solve(a: np.ndarray, piv: np.ndarray, b: np.ndarray) -> None:
             for j in range(i + 1, n):
                 acc -= a[i, j] * b[j, c]
             b[i, c] = acc / a[i, i]
-
-
-@numba.njit(cache=True, fastmath=_FAST_FINITE)
-def _norm1(x, n, K):
-    """Largest column 1-norm of x[:n, :K]."""
-    out = 0.0
-    for k in range(K):
-        acc = 0.0
-        for i in range(n):
-            acc += _mod(x[i, k])
-        out = max(out, acc)
-    return out
 
 
 @numba.njit(cache=True, fastmath=_FAST_FINITE)
@@ -190,7 +169,7 @@ def _norm1_blocks(m):
     [[A, B], [B, A]] over the two halves with m[0] = A + B, m[1] = A - B."""
     n = m.shape[1]
     if m.shape[0] == 1:
-        return _norm1(m[0], n, n)
+        return norm1(m[0], n, n)
     out = 0.0
     for j in range(n):
         acc = 0.0
@@ -217,6 +196,14 @@ def _expand(m, flat, same, out):
 
 
 @numba.njit(cache=True, fastmath=_FAST_FINITE)
+def _block_work(N, K, nblk, n, nbh, nb):
+    """Work arrays of one solve of K right-hand sides: full vectors (N, K), their blocks (nblk, n, K), the
+    blocks' body potentials (nblk, nbh, K) and the joined potentials (nb, K) (:func:`_own_potential`)."""
+    return (np.empty((N, K), np.complex128), np.empty((nblk, n, K), np.complex128),
+            np.empty((nblk, nbh, K), np.complex128), np.empty((nb, K), np.complex128))
+
+
+@numba.njit(cache=True, fastmath=_FAST_FINITE)
 def _factor_section(s_, tpa, tda, tpb, tdb, cf_phi, cf_dn, cf_img, nu, rhs, ffy, ffz, ffw, ng, keep, port, stbd, flat, same,
                 void, lu, piv, pmat, a_keep, anorm, ffs, sources, potential, far, est, failed):
     """Pass 1 of section s_ (:func:`factor_own`)."""
@@ -226,10 +213,7 @@ def _factor_section(s_, tpa, tda, tpb, tdb, cf_phi, cf_dn, cf_img, nu, rhs, ffy,
     nblk, n = lu.shape[2], lu.shape[3]
     nbh = pmat.shape[3]
     nb = potential.shape[3]
-    b = np.empty((N, K), np.complex128)
-    y = np.empty((nblk, n, K), np.complex128)
-    v = np.empty((nblk, nbh, K), np.complex128)
-    pb = np.empty((nb, K), np.complex128)
+    b, y, v, pb = _block_work(N, K, nblk, n, nbh, nb)
     tdt = np.empty((nblk, F, n * n), np.complex128)  # the blocks' wave parts frequency-major
     for blk in range(nblk):
         sg = 1.0 if blk == 0 else -1.0
@@ -258,7 +242,7 @@ def _factor_section(s_, tpa, tda, tpb, tdb, cf_phi, cf_dn, cf_img, nu, rhs, ffy,
         for i in range(N):
             for k in range(K):
                 b[i, k] = rhs[s_, i, k]
-        bn = _norm1(b, N, K)
+        bn = norm1(b, N, K)
         ok = True
         for blk in range(nblk):
             ok = ok and lu_factor(m[blk], piv[s_, f, blk])
@@ -269,7 +253,7 @@ def _factor_section(s_, tpa, tda, tpb, tdb, cf_phi, cf_dn, cf_img, nu, rhs, ffy,
         for blk in range(nblk):
             lu_solve(m[blk], piv[s_, f, blk], y[blk])
         _join(y, port, stbd, b)
-        est[s_, f] = an * _norm1(b, N, K) / (bn if bn > 0 else 1.0)
+        est[s_, f] = an * norm1(b, N, K) / (bn if bn > 0 else 1.0)
         _own_potential(pmat[s_, f], y, port, stbd, v, pb)
         for k in range(K):
             for j in range(N):
@@ -346,14 +330,8 @@ def _twin_section(s_, tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, targ
     nblk, n = lu.shape[2], lu.shape[3]
     nbh = pmat.shape[3]
     nb = pot0.shape[3]
-    b = np.empty((N, K), np.complex128)
-    y = np.empty((nblk, n, K), np.complex128)
-    v = np.empty((nblk, nbh, K), np.complex128)
-    pb = np.empty((nb, K), np.complex128)
-    r = np.empty((N, 1), np.complex128)
-    y1 = np.empty((nblk, n, 1), np.complex128)
-    v1 = np.empty((nblk, nbh, 1), np.complex128)
-    pb1 = np.empty((nb, 1), np.complex128)
+    b, y, v, pb = _block_work(N, K, nblk, n, nbh, nb)
+    r, y1, v1, pb1 = _block_work(N, 1, nblk, n, nbh, nb)  # one S2 mode at a time
     dab = np.empty((N, N), np.complex128)
     ff1 = np.empty(N, np.complex128)
     sb = np.zeros((N, K, F), np.complex128)  # sigma_B scaled by c, frequency-minor (zero where not solved)
@@ -405,12 +383,12 @@ def _twin_section(s_, tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, targ
             for i in range(N):
                 for k in range(K):
                     b[i, k] = rb[i, k, f]
-            bn = _norm1(b, N, K)
+            bn = norm1(b, N, K)
             _split(b, port, stbd, y, void[s_])
             for blk in range(nblk):
                 lu_solve(lu[s_, f, blk], piv[s_, f, blk], y[blk])
             _join(y, port, stbd, b)
-            est3[s_, f] = anorm[s_, f] * _norm1(b, N, K) / (bn if bn > 0 else 1.0)
+            est3[s_, f] = anorm[s_, f] * norm1(b, N, K) / (bn if bn > 0 else 1.0)
             _own_potential(pmat[s_, f], y, port, stbd, v, pb)
             for k in range(K):
                 for j in range(N):
@@ -428,16 +406,16 @@ def _twin_section(s_, tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, sigma_b, targ
         for k in range(K):
             e = eps[k]
             a2 = a_keep[s_, f2] + e * dab
-            an = _norm1(a2, N, N)
+            an = norm1(a2, N, N)
             for i in range(N):
                 r[i, 0] = rhs[s_, i, k]
-            bn = _norm1(r, N, r.shape[1])
+            bn = norm1(r, N, r.shape[1])
             p2 = np.empty(N, np.intp)
             if not lu_factor(a2, p2):
                 fail2[s_, f2] = True
                 continue
             lu_solve(a2, p2, r)
-            est2[s_, f2] = max(est2[s_, f2], an * _norm1(r, N, r.shape[1]) / (bn if bn > 0 else 1.0))
+            est2[s_, f2] = max(est2[s_, f2], an * norm1(r, N, r.shape[1]) / (bn if bn > 0 else 1.0))
             _split(r, port, stbd, y1, exact)  # the potential of the solved r: no void
             _own_potential(pmat[s_, f], y1, port, stbd, v1, pb1)
             for j in range(N):

@@ -20,7 +20,7 @@ import numpy as np
 from ..conventions import TOL
 from .numba_wave import sincos
 
-__all__ = ["far_amplitudes", "far_factors", "solve"]
+__all__ = ["far_amplitudes", "far_factors", "norm1", "solve"]
 
 _FAST_FINITE = {"nsz", "arcp", "contract", "reassoc"}  # fastmath without nnan/ninf: isfinite must keep working
 
@@ -29,6 +29,18 @@ _FAST_FINITE = {"nsz", "arcp", "contract", "reassoc"}  # fastmath without nnan/n
 def _mod(c: complex) -> float:
     """|c| = sqrt(re^2 + im^2) (no overflow guard needed at the sizes here)."""
     return math.sqrt(c.real * c.real + c.imag * c.imag)
+
+
+@numba.njit(cache=True, fastmath=_FAST_FINITE)
+def norm1(x, n, K):
+    """Largest column 1-norm of x[:n, :K] (the 1-norm of a matrix, or of a set of right-hand sides)."""
+    out = 0.0
+    for k in range(K):
+        acc = 0.0
+        for i in range(n):
+            acc += _mod(x[i, k])
+        out = max(out, acc)
+    return out
 
 
 @numba.njit(cache=True, fastmath=_FAST_FINITE, inline="always")
@@ -78,19 +90,11 @@ def _solve_one(s_, f, tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, ffy0, ffy1, f
         for j in range(N):
             p = i * N + j
             a[i, j] = td[s_, p, f] + (rank_dn[s_, p] + tn * fnz_img[s_, p])
-    an = 0.0  # 1-norms of the matrix and of the right-hand side (|c| as sqrt(re^2 + im^2): hypot is slow)
-    for j in range(N):
-        acc = 0.0
-        for i in range(N):
-            acc += _mod(a[i, j])
-        an = max(an, acc)
-    bn = 0.0
-    for k in range(K):
-        acc = 0.0
-        for i in range(N):
+    for i in range(N):
+        for k in range(K):
             b[i, k] = rhs[s_, i, k]
-            acc += _mod(b[i, k])
-        bn = max(bn, acc)
+    an = norm1(a, N, N)  # 1-norms of the matrix and of the right-hand side
+    bn = norm1(b, N, K)
     x = np.linalg.solve(a, b)
     res = 0.0  # residual check (a failed solve, e.g. an exactly singular matrix, goes to the caller)
     xm = 0.0
@@ -104,13 +108,7 @@ def _solve_one(s_, f, tp, td, rank_phi, rank_dn, fnz_img, nu, rhs, ffy0, ffy1, f
     if not (res <= residual * (an * xm + bn)):
         failed[s_, f] = True
         return
-    xn = 0.0
-    for k in range(K):
-        acc = 0.0
-        for i in range(N):
-            acc += _mod(x[i, k])
-        xn = max(xn, acc)
-    est[s_, f] = an * xn / (bn if bn > 0 else 1.0)
+    est[s_, f] = an * norm1(x, N, K) / (bn if bn > 0 else 1.0)
     for k in range(K):
         for j in range(N):
             sources[s_, f, k, j] = x[j, k]
